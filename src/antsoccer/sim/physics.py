@@ -1,0 +1,338 @@
+"""The compiled tick: kicks, ball step, robot steps, goals and resets.
+
+A line-by-line twin of :mod:`antsoccer.sim.reference` over the arrays of
+:class:`~antsoccer.sim.state.WorldState`, bit for bit (fdlibm trig, no fast-math, the
+original's order of every floating-point operation).  Only the parts of each vector
+that are read later are computed; squared-distance pre-tests skip square roots only
+where the exact test cannot pass.  Nothing here allocates.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from antsoccer.sim.fdlibm import atan2, cos, sin
+from antsoccer.sim.jrandom import next_double, scramble_seed
+from antsoccer.sim.state import (
+    BX,
+    BY,
+    C_HEADING,
+    C_KICK,
+    C_SPEED,
+    CLOCK,
+    HR,
+    HT,
+    HX,
+    HY,
+    I_EAST_SCORE,
+    I_GOAL,
+    I_JUST_SCORED,
+    I_KICKOFF,
+    I_LAST_TOUCH,
+    I_TICK,
+    I_WEST_SCORE,
+    RX,
+    RY,
+    STAG,
+    VR,
+    VT,
+    VX,
+    VY,
+)
+from antsoccer.sim.vec import best_turn, clip_rad, normalize_rad, sett, setr, setx, sety, vec
+
+PI = math.pi
+_INITIAL_BALL_ANGLE = 5.5  # the original's is unseeded; it only fixes the signs of zeros
+
+
+@njit(cache=True)
+def goal_x_of(ph, k):
+    """x of the goal that robot k attacks (West robots attack +x)."""
+    return ph.half_length if k < ph.n_west else -ph.half_length
+
+
+@njit(cache=True)
+def place_robot(st, ph, spots, k):
+    """Put robot k on its formation spot facing the opponent goal (raw atan2 heading)."""
+    kick = st.ints[I_KICKOFF]
+    x = spots[kick, k, 0]
+    y = spots[kick, k, 1]
+    h = vec(goal_x_of(ph, k) - x, 0.0 - y)
+    r = st.robots
+    r[k, RX] = x
+    r[k, RY] = y
+    r[k, HX] = h[0]
+    r[k, HY] = h[1]
+    r[k, HR] = h[2]
+    r[k, HT] = h[3]
+
+
+@njit(cache=True)
+def reset_ball(st, ph):
+    """Ball to the centre spot, zero speed along its stored angle, shot clock full."""
+    b = st.ball
+    b[BX] = 0.0
+    b[BY] = 0.0
+    v = setr((b[VX], b[VY], b[VR], b[VT]), 0.0)
+    b[VX] = v[0]
+    b[VY] = v[1]
+    b[VR] = v[2]
+    b[VT] = v[3]
+    b[CLOCK] = ph.shot_clock
+
+
+@njit(cache=True)
+def init_world(st, ph, spots, seed):
+    """Kick-off state of a new game, after the loader's zero-length step."""
+    st.ints[:] = 0
+    st.ints[I_LAST_TOUCH] = -1
+    st.commands[:] = 0.0
+    st.kicked[:] = 0
+    st.rng[0] = np.uint64(scramble_seed(seed + 5))
+    b = st.ball
+    b[:] = 0.0
+    b[VT] = _INITIAL_BALL_ANGLE
+    n = ph.n_west + ph.n_east
+    for k in range(n):
+        place_robot(st, ph, spots, k)
+    # the zero-length step: headings normalised; the stagnation rule fires once (avg = 0)
+    r = st.robots
+    for k in range(n):
+        h = sett((r[k, HX], r[k, HY], r[k, HR], r[k, HT]), normalize_rad(r[k, HT]))
+        r[k, HX] = h[0]
+        r[k, HY] = h[1]
+        r[k, HT] = h[3]
+    reset_ball(st, ph)
+
+
+@njit(cache=True)
+def can_kick(st, ph, k):
+    """True when the ball centre is within kick_range of the spot kick_spot ahead of robot k."""
+    r = st.robots
+    s = setr(vec(r[k, HX], r[k, HY]), ph.kick_spot)
+    dx = st.ball[BX] - (s[0] + r[k, RX])
+    dy = st.ball[BY] - (s[1] + r[k, RY])
+    return math.sqrt(dx * dx + dy * dy) <= ph.kick_range
+
+
+@njit(cache=True)
+def set_ball_velocity(st, ph, vx, vy):
+    """A push or a kick: the velocity is rebuilt by atan2 and turned by one noise draw."""
+    v = vec(vx, vy)
+    u = next_double(st.rng) + ph.noise_offset
+    v = sett(v, v[3] + ph.noise * u)
+    b = st.ball
+    b[VX] = v[0]
+    b[VY] = v[1]
+    b[VR] = v[2]
+    b[VT] = v[3]
+
+
+@njit(cache=True)
+def kick(st, ph, k):
+    """Robot k kicks along its current heading, if the ball is kickable. Returns success."""
+    if not can_kick(st, ph, k):
+        return False
+    r = st.robots
+    kv = setr(vec(r[k, HX], r[k, HY]), ph.kick_speed)
+    set_ball_velocity(st, ph, kv[0], kv[1])
+    st.ints[I_LAST_TOUCH] = k
+    return True
+
+
+@njit(cache=True)
+def control_phase(st, ph):
+    """Clip the commands and run the kicks, in scene order."""
+    c = st.commands
+    for k in range(ph.n_west + ph.n_east):
+        c[k, C_HEADING] = clip_rad(c[k, C_HEADING])
+        c[k, C_SPEED] = min(max(c[k, C_SPEED], 0.0), 1.0)
+        st.kicked[k] = 0
+        if c[k, C_KICK] != 0.0 and kick(st, ph, k):
+            st.kicked[k] = 1
+
+
+@njit(cache=True)
+def _in_corner(ph, x, y, limit):
+    """Is (x, y) within `limit` of a corner-disc centre (corner_radius added by the caller)?"""
+    for i in range(4):
+        cx = ph.corner_x if i < 2 else -ph.corner_x
+        cy = ph.corner_y if i % 2 == 0 else -ph.corner_y
+        dx = x - cx
+        dy = y - cy
+        if math.sqrt(dx * dx + dy * dy) - ph.corner_radius < limit:
+            return True
+    return False
+
+
+@njit(cache=True)
+def ball_step(st, ph):
+    """Move the ball one tick: bounce, reflect, decelerate, score, re-centre."""
+    b = st.ball
+    ints = st.ints
+    ints[I_JUST_SCORED] = 0
+    ints[I_GOAL] = 0
+    start_x = b[BX]
+    start_y = b[BY]
+    dt = ph.dt
+    b[CLOCK] -= dt
+    v = (b[VX], b[VY], b[VR], b[VT])
+    stx = v[0] * dt
+    sty = v[1] * dt
+    L = ph.half_length
+    W = ph.half_width
+    G = ph.goal_half_width
+    br = ph.ball_radius
+    tx = b[BX] + stx
+    ty = b[BY] + sty
+    if tx + br >= L and abs(ty) > G:
+        v = setx(v, -abs(v[0]))
+        stx = -abs(stx)
+    elif ((tx + br <= -L) if ph.west_quirk else (tx - br <= -L)) and abs(ty) > G:
+        v = setx(v, abs(v[0]))
+        stx = abs(stx)
+    tx = b[BX] + stx
+    ty = b[BY] + sty
+    if ty + br >= W:
+        v = sety(v, -abs(v[1]))
+        sty = -abs(sty)
+    elif ty - br <= -W:
+        v = sety(v, abs(v[1]))
+        sty = abs(sty)
+    tx = b[BX] + stx
+    ty = b[BY] + sty
+    # contact: the first obstacle in order (corner discs, then robots) reflects the ball
+    hit = False
+    ox = 0.0
+    oy = 0.0
+    for i in range(4):
+        cx = ph.corner_x if i < 2 else -ph.corner_x
+        cy = ph.corner_y if i % 2 == 0 else -ph.corner_y
+        dx = tx - cx
+        dy = ty - cy
+        if math.sqrt(dx * dx + dy * dy) <= ph.corner_radius:
+            hit = True
+            ox = cx
+            oy = cy
+            break
+    if not hit:
+        r = st.robots
+        R = ph.robot_radius
+        near = (R + 1e-6) * (R + 1e-6)
+        for k in range(ph.n_west + ph.n_east):
+            dx = tx - r[k, RX]
+            dy = ty - r[k, RY]
+            d2 = dx * dx + dy * dy
+            if d2 < near and math.sqrt(d2) <= R:
+                hit = True
+                ox = r[k, RX]
+                oy = r[k, RY]
+                break
+    if hit:
+        n = atan2(oy - ty, ox - tx)
+        v = sett(v, PI + best_turn(v[3], n) + n)
+    else:
+        b[BX] = tx
+        b[BY] = ty
+    v = setr(v, max(0.0, v[2] - ph.decel_step))
+    b[VX] = v[0]
+    b[VY] = v[1]
+    b[VR] = v[2]
+    b[VT] = v[3]
+    x = b[BX]
+    y = b[BY]
+    if (x > L or x < -L) and abs(y) < G:
+        if x > L:
+            ints[I_WEST_SCORE] += 1
+            ints[I_JUST_SCORED] = 1
+            ints[I_KICKOFF] = 1
+        else:
+            ints[I_EAST_SCORE] += 1
+            ints[I_JUST_SCORED] = -1
+            ints[I_KICKOFF] = 0
+        ints[I_GOAL] = 1
+        reset_ball(st, ph)
+    if b[CLOCK] <= 0.0:
+        reset_ball(st, ph)
+    dx = b[BX] - start_x
+    dy = b[BY] - start_y
+    b[STAG] = ph.stag_decay * b[STAG] + math.sqrt(dx * dx + dy * dy)
+    if b[STAG] < ph.stag_threshold:
+        reset_ball(st, ph)
+
+
+@njit(cache=True)
+def robot_step(st, ph, k):
+    """Turn robot k, then move it along its new heading; walls, collisions and the push."""
+    r = st.robots
+    c = st.commands
+    R = ph.robot_radius
+    dt = ph.dt
+    turn = best_turn(r[k, HT], c[k, C_HEADING])
+    turn = max(-ph.max_turn, min(ph.max_turn, turn))
+    h = sett((r[k, HX], r[k, HY], r[k, HR], r[k, HT]), normalize_rad(r[k, HT] + turn))
+    r[k, HX] = h[0]
+    r[k, HY] = h[1]
+    r[k, HT] = h[3]
+    vel = setr(vec(h[0], h[1]), ph.max_speed * c[k, C_SPEED])
+    stx = vel[0] * dt
+    sty = vel[1] * dt
+    px = r[k, RX]
+    py = r[k, RY]
+    tx = px + stx
+    ty = py + sty
+    L = ph.half_length
+    W = ph.half_width
+    if tx + R > L or tx - R < -L:
+        vel = setx(vel, 0.0)
+        stx = 0.0
+    if ty + R > W or ty - R < -W:
+        vel = sety(vel, 0.0)
+        sty = 0.0
+    tx = px + stx
+    ty = py + sty
+    blocked = _in_corner(ph, tx, ty, R)
+    if not blocked:
+        near = (2.0 * R + 1e-6) * (2.0 * R + 1e-6)
+        for j in range(ph.n_west + ph.n_east):
+            if j == k:
+                continue
+            dx = tx - r[j, RX]
+            dy = ty - r[j, RY]
+            d2 = dx * dx + dy * dy
+            if d2 < near and math.sqrt(d2) - R < R:
+                blocked = True
+                break
+    # the push uses the tentative position, blocked or not
+    b = st.ball
+    dx = b[BX] - tx
+    dy = b[BY] - ty
+    d2 = dx * dx + dy * dy
+    if d2 < (R + 1e-6) * (R + 1e-6):
+        d = math.sqrt(d2)
+        if d < R:
+            out = setr(vec(dx, dy), R - d)
+            b[BX] = b[BX] + out[0]
+            b[BY] = b[BY] + out[1]
+            push = setr(out, vel[2])
+            set_ball_velocity(st, ph, push[0], push[1])
+            st.ints[I_LAST_TOUCH] = k
+    if not blocked:
+        r[k, RX] = tx
+        r[k, RY] = ty
+
+
+@njit(cache=True)
+def physics_step(st, ph, spots):
+    """Everything after the controllers: kicks, the ball, then every robot in scene order."""
+    control_phase(st, ph)
+    ball_step(st, ph)
+    goal = st.ints[I_GOAL] != 0
+    for k in range(ph.n_west + ph.n_east):
+        robot_step(st, ph, k)
+        if goal:
+            place_robot(st, ph, spots, k)
+    st.ints[I_TICK] += 1

@@ -1,0 +1,131 @@
+"""TeamBots vector semantics as pure functions on 4-tuples ``(x, y, r, t)``.
+
+The original stores every vector in both Cartesian and polar form and re-derives one
+from the other in specific ways (``shared/spec/opponents.md`` section 1.2); exact
+replays depend on doing the same.  These functions return new tuples (no allocation in
+compiled code) and are usable from plain Python and from numba ``@njit`` code alike.
+Angles in radians, lengths in metres.
+"""
+
+from __future__ import annotations
+
+import math
+
+from numba.extending import register_jitable
+
+from antsoccer.sim.fdlibm import atan2, cos, sin
+
+PI = math.pi
+TWO_PI = 2.0 * math.pi
+
+
+@register_jitable
+def clip_rad(a):
+    """Angle to [0, 2pi) (TeamBots ``ClipRad``)."""
+    while a >= TWO_PI:
+        a -= TWO_PI
+    while a < 0.0:
+        a += TWO_PI
+    return a
+
+
+@register_jitable
+def normalize_rad(a):
+    """Angle to [0, 2pi]: "while above 2pi subtract 2pi, while below 0 add 2pi"."""
+    while a > TWO_PI:
+        a -= TWO_PI
+    while a < 0.0:
+        a += TWO_PI
+    return a
+
+
+@register_jitable
+def wrap_pi(a):
+    """Angle to [-pi, pi]: while above pi subtract 2pi, while below -pi add 2pi."""
+    while a > PI:
+        a -= TWO_PI
+    while a < -PI:
+        a += TWO_PI
+    return a
+
+
+@register_jitable
+def best_turn(a, b):
+    """Signed shortest turn from heading ``a`` to heading ``b``, in [-pi, pi] (``BestTurnRad``)."""
+    rot = clip_rad(b) - clip_rad(a)
+    if rot > PI:
+        rot -= TWO_PI
+    elif rot < -PI:
+        rot += TWO_PI
+    return rot
+
+
+@register_jitable
+def vec(x, y):
+    """A vector from its components: r by sqrt, t by atan2 (atan2(0, 0) = 0)."""
+    return (x, y, math.sqrt(x * x + y * y), atan2(y, x))
+
+
+@register_jitable
+def _rederive(x, y, old_t):
+    r = math.sqrt(x * x + y * y)
+    t = atan2(y, x) if r > 0.0 else old_t
+    return (x, y, r, t)
+
+
+@register_jitable
+def vadd(a, b):
+    """a + b; the angle is re-derived only when the result is not zero."""
+    return _rederive(a[0] + b[0], a[1] + b[1], a[3])
+
+
+@register_jitable
+def vsub(a, b):
+    """a - b; the angle is re-derived only when the result is not zero."""
+    return _rederive(a[0] - b[0], a[1] - b[1], a[3])
+
+
+@register_jitable
+def vaddxy(a, x, y):
+    """a + (x, y), with ``vadd``'s rule."""
+    return _rederive(a[0] + x, a[1] + y, a[3])
+
+
+@register_jitable
+def setx(a, x):
+    return _rederive(x, a[1], a[3])
+
+
+@register_jitable
+def sety(a, y):
+    return _rederive(a[0], y, a[3])
+
+
+@register_jitable
+def setr(a, m):
+    """Rescale to length m along the stored angle; a negative m flips the direction."""
+    t = a[3]
+    if m < 0.0:
+        t = clip_rad(t + PI)
+        m = -m
+    return (m * cos(t), m * sin(t), m, t)
+
+
+@register_jitable
+def sett(a, ang):
+    """Turn to angle ``ang`` (normalised to [0, 2pi]) keeping the length."""
+    ang = normalize_rad(ang)
+    r = a[2]
+    return (r * cos(ang), r * sin(ang), r, ang)
+
+
+@register_jitable
+def unit(a):
+    """``a`` rescaled to length 1 with ``setr``."""
+    return setr(a, 1.0)
+
+
+@register_jitable
+def rotate_pi(a):
+    """"Rotate by pi" as the original does it: ``sett(t + pi)``."""
+    return sett(a, a[3] + PI)

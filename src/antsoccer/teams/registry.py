@@ -1,0 +1,79 @@
+"""Team names used by every command: short, case-insensitive, original class names as aliases."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from antsoccer.errors import UnknownTeamError
+from antsoccer.teams import dispatch
+
+
+def no_memory(cfg, side: int, seed: int):
+    """Teams without memory get empty arrays."""
+    return np.zeros(1), np.zeros(1, np.int64)
+
+
+@dataclass(frozen=True)
+class TeamSpec:
+    """A registered team.
+
+    name: registry name; aliases: other accepted names (original class names);
+    team_id: compiled kernel id (see :mod:`antsoccer.teams.dispatch`), or -1 for a Python team;
+    robots: forced team size (the empty field has 0), or None for the match's size;
+    make_memory: (cfg, side, seed) -> (float64[:], int64[:]) the team's memory for one game;
+    python_class: the :class:`~antsoccer.teams.base.Team` subclass of a Python team.
+    """
+
+    name: str
+    description: str
+    team_id: int = -1
+    aliases: tuple[str, ...] = ()
+    robots: int | None = None
+    make_memory: Callable = no_memory
+    python_class: type | None = None
+
+
+_REGISTRY: dict[str, TeamSpec] = {}
+_ALIASES: dict[str, str] = {}
+
+
+def register(spec: TeamSpec) -> TeamSpec:
+    for key in (spec.name, *spec.aliases):
+        _ALIASES[key.lower()] = spec.name
+    _REGISTRY[spec.name] = spec
+    return spec
+
+
+def register_python_team(cls: type, name: str | None = None, description: str = "") -> TeamSpec:
+    """Make a :class:`~antsoccer.teams.base.Team` subclass playable by name."""
+    name = (name or cls.name).lower()
+    return register(TeamSpec(name=name, description=description or (cls.__doc__ or name).strip(),
+                             python_class=cls))
+
+
+def get_team(name: str) -> TeamSpec:
+    key = str(name).strip().lower()
+    if key not in _ALIASES:
+        raise UnknownTeamError(
+            f"unknown team {name!r}; known teams: {', '.join(sorted(_REGISTRY))}"
+        )
+    return _REGISTRY[_ALIASES[key]]
+
+
+def team_names() -> list[str]:
+    return sorted(_REGISTRY)
+
+
+def all_teams() -> list[TeamSpec]:
+    return [_REGISTRY[n] for n in team_names()]
+
+
+register(TeamSpec("empty", "no robots at all: the paper's first training stage",
+                  dispatch.EMPTY, aliases=("emptyfield", "none"), robots=0))
+register(TeamSpec("null", "NullTeam: five robots that never move (the paper's second stage)",
+                  dispatch.NULL, aliases=("nullteam",)))
+register(TeamSpec("gotoball", "GoToBall: everyone drives at the ball and kicks when it can",
+                  dispatch.GOTOBALL, aliases=("gotoballteam",)))
