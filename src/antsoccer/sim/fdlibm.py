@@ -529,7 +529,7 @@ def _rem_pio2_large(x, hx, ix):
 # ---------------------------------------------------------------------------------------
 
 
-@register_jitable(inline="always")
+@register_jitable
 def sin(x):
     """``StrictMath.sin(x)``."""
     ix = _high_word(x) & 0x7FFFFFFF
@@ -545,7 +545,7 @@ def sin(x):
     return -r if n & 2 else r
 
 
-@register_jitable(inline="always")
+@register_jitable
 def cos(x):
     """``StrictMath.cos(x)``."""
     ix = _high_word(x) & 0x7FFFFFFF

@@ -17,9 +17,10 @@ MASK48 = (1 << 48) - 1
 _DOUBLE_UNIT = 1.0 / (1 << 53)
 
 
-def scramble_seed(seed: int) -> int:
+@register_jitable
+def scramble_seed(seed):
     """Initial generator state for ``new java.util.Random(seed)`` (``seed`` is a Java long)."""
-    return (int(seed) ^ MULTIPLIER) & MASK48
+    return (seed ^ MULTIPLIER) & MASK48
 
 
 @register_jitable
@@ -42,7 +43,7 @@ class JavaRandom:
     """A readable, pure-Python ``java.util.Random`` (the reference simulator's stream)."""
 
     def __init__(self, seed: int):
-        self.seed = scramble_seed(seed)
+        self.seed = scramble_seed(int(seed))
 
     def _next(self, bits: int) -> int:
         self.seed = (self.seed * MULTIPLIER + ADDEND) & MASK48

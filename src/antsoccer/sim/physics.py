@@ -119,9 +119,11 @@ def can_kick(st, ph, k):
 
 
 @njit(cache=True)
-def set_ball_velocity(st, ph, vx, vy):
-    """A push or a kick: the velocity is rebuilt by atan2 and turned by one noise draw."""
-    v = vec(vx, vy)
+def set_ball_velocity(st, ph, speed, angle):
+    """A push or a kick: the velocity (speed, angle) is handed over as components, rebuilt
+    by the ball (length by sqrt, angle by atan2) and turned by one noise draw."""
+    a = normalize_rad(angle)
+    v = vec(speed * cos(a), speed * sin(a))
     u = next_double(st.rng) + ph.noise_offset
     v = sett(v, v[3] + ph.noise * u)
     b = st.ball
@@ -133,12 +135,10 @@ def set_ball_velocity(st, ph, vx, vy):
 
 @njit(cache=True)
 def kick(st, ph, k):
-    """Robot k kicks along its current heading, if the ball is kickable. Returns success."""
+    """Robot k kicks along its current (stored) heading, if the ball is kickable."""
     if not can_kick(st, ph, k):
         return False
-    r = st.robots
-    kv = setr(vec(r[k, HX], r[k, HY]), ph.kick_speed)
-    set_ball_velocity(st, ph, kv[0], kv[1])
+    set_ball_velocity(st, ph, ph.kick_speed, st.robots[k, HT])
     st.ints[I_LAST_TOUCH] = k
     return True
 
@@ -180,8 +180,10 @@ def ball_step(st, ph):
     dt = ph.dt
     b[CLOCK] -= dt
     v = (b[VX], b[VY], b[VR], b[VT])
-    stx = v[0] * dt
-    sty = v[1] * dt
+    step = vec(v[0], v[1])  # the step is rebuilt from the velocity's components
+    step = setr(step, step[2] * dt)
+    stx = step[0]
+    sty = step[1]
     L = ph.half_length
     W = ph.half_width
     G = ph.goal_half_width
@@ -278,8 +280,10 @@ def robot_step(st, ph, k):
     r[k, HY] = h[1]
     r[k, HT] = h[3]
     vel = setr(vec(h[0], h[1]), ph.max_speed * c[k, C_SPEED])
-    stx = vel[0] * dt
-    sty = vel[1] * dt
+    step = vec(vel[0], vel[1])  # the step is rebuilt from the velocity's components
+    step = setr(step, step[2] * dt)
+    stx = step[0]
+    sty = step[1]
     px = r[k, RX]
     py = r[k, RY]
     tx = px + stx
@@ -317,8 +321,7 @@ def robot_step(st, ph, k):
             out = setr(vec(dx, dy), R - d)
             b[BX] = b[BX] + out[0]
             b[BY] = b[BY] + out[1]
-            push = setr(out, vel[2])
-            set_ball_velocity(st, ph, push[0], push[1])
+            set_ball_velocity(st, ph, vel[2], out[3])
             st.ints[I_LAST_TOUCH] = k
     if not blocked:
         r[k, RX] = tx
