@@ -1,24 +1,29 @@
 """fdlibm's ``sin``, ``cos``, ``atan`` and ``atan2``, bit for bit (``java.lang.StrictMath``).
 
-TeamBots runs on Java, whose ``StrictMath`` (and, in practice, ``Math`` for these functions)
-is fdlibm, Sun's freely distributable math library.  A replay of a recorded TeamBots game
-is only bit-exact if every trigonometric call returns exactly the double fdlibm returns; the
-C library (``math.sin``, numba's ``math.sin``) is more accurate and so differs in the last
-bit on a few percent of arguments, and after a few hundred ticks of chaotic robot soccer the
-trajectories part ways.  This module is a port of the fdlibm 5.3 algorithms: the same
-constants, the same operation order, plain IEEE double arithmetic (no fastmath, no fused
-multiply-add).
+Why: bit-exact replays of TeamBots games need fdlibm.  TeamBots is Java, and Java's
+``StrictMath`` is defined as fdlibm (Sun's freely distributable math library).  The C
+library behind ``math.sin`` and numba's ``math.sin`` is more accurate and therefore differs
+from fdlibm in the last bit on a few percent of arguments; robot soccer is chaotic, so one
+such bit is enough for a replayed game to part ways with the recording after a few hundred
+ticks.
+
+This is a port of the fdlibm 5.3 algorithms (``__ieee754_rem_pio2``, ``__kernel_rem_pio2``,
+``__kernel_sin``, ``__kernel_cos``, ``atan``, ``__ieee754_atan2``): the same constants and
+plain IEEE double arithmetic in the same operation order (no fastmath, no fused multiply-add;
+numba does not contract ``a*b + c`` unless asked to).  In a few places a chain of branches is
+replaced by a table or a select that computes exactly the same double (each is explained
+where it is done); that keeps the compiled code free of hard-to-predict branches.
 
 Every function is plain Python decorated with ``register_jitable``: called from Python it
 runs as ordinary (slow, readable) Python, as the reference simulator does; called from
-``@njit`` code it is compiled and inlined.  Word access (fdlibm's ``__HI``/``__LO``) uses
-``struct`` in Python and, in compiled code, an LLVM bitcast between float64 and int64, so the
-common path allocates nothing.  Only arguments beyond ``2**19 * pi / 2`` in magnitude take
-``_kernel_rem_pio2``, which uses small scratch arrays.
+``@njit`` code it is compiled with the caller.  Word access (fdlibm's ``__HI``/``__LO``)
+uses ``struct`` in Python and, in compiled code, an LLVM bitcast between float64 and int64,
+so the common path allocates nothing.  Only arguments beyond ``2**19 * pi/2`` in magnitude
+take ``_kernel_rem_pio2``, which uses small scratch arrays.
 
-C's 32-bit words are represented as Python or int64 integers: ``_high_word`` is the signed
-high word, ``_low_word`` the unsigned low word, and the C idioms relying on 32-bit wrap-around
-(``(lx | -lx) >> 31`` and friends) are written as the equivalent comparisons.
+C's 32-bit words are held in Python or int64 integers: ``_high_word`` is the signed high
+word, ``_low_word`` the unsigned low word, and the C idioms that rely on 32-bit wrap-around
+(``(lx | -lx) >> 31`` for "lx != 0" and friends) are written as the equivalent comparisons.
 """
 
 from __future__ import annotations
@@ -213,26 +218,32 @@ _PIO2_CHUNKS = np.array(
     dtype=np.float64,
 )
 
-# atan
-_ATANHI = np.array(
+# atan.  Row i of these tables belongs to atan's interval i (see ``atan``): the reduced
+# argument is t = (a*|x| - b) / (a + b*|x|) and the result hi - ((t*(s1 + s2) - lo) - t).
+# Rows 1..4 hold fdlibm's atanhi[0..3] and atanlo[0..3]; row 0 is |x| < 7/16 (no reduction).
+_ATAN_RED_A = np.array([1.0, 2.0, 1.0, 1.0, 0.0], dtype=np.float64)
+_ATAN_RED_B = np.array([0.0, 1.0, 1.0, 1.5, 1.0], dtype=np.float64)
+_ATAN_HI = np.array(
     [
-        _from_bits(0x3FDDAC670561BB4F),  # atan(0.5) hi
-        _from_bits(0x3FE921FB54442D18),  # atan(1.0) hi
-        _from_bits(0x3FEF730BD281F69B),  # atan(1.5) hi
-        _from_bits(0x3FF921FB54442D18),  # atan(inf) hi
+        0.0,
+        _from_bits(0x3FDDAC670561BB4F),  # atan(0.5) hi  4.63647609000806093515e-01
+        _from_bits(0x3FE921FB54442D18),  # atan(1.0) hi  7.85398163397448278999e-01
+        _from_bits(0x3FEF730BD281F69B),  # atan(1.5) hi  9.82793723247329054082e-01
+        _from_bits(0x3FF921FB54442D18),  # atan(inf) hi  1.57079632679489655800e+00
     ],
     dtype=np.float64,
 )
-_ATANLO = np.array(
+_ATAN_LO = np.array(
     [
-        _from_bits(0x3C7A2B7F222F65E2),  # atan(0.5) lo
-        _from_bits(0x3C81A62633145C07),  # atan(1.0) lo
-        _from_bits(0x3C7007887AF0CBBD),  # atan(1.5) lo
-        _from_bits(0x3C91A62633145C07),  # atan(inf) lo
+        0.0,
+        _from_bits(0x3C7A2B7F222F65E2),  # atan(0.5) lo  2.26987774529616870924e-17
+        _from_bits(0x3C81A62633145C07),  # atan(1.0) lo  3.06161699786838301793e-17
+        _from_bits(0x3C7007887AF0CBBD),  # atan(1.5) lo  1.39033110312309984516e-17
+        _from_bits(0x3C91A62633145C07),  # atan(inf) lo  6.12323399573676603587e-17
     ],
     dtype=np.float64,
 )
-_ATAN_INF = _from_bits(0x3FF921FB54442D18) + _from_bits(0x3C91A62633145C07)
+_ATAN_INF = float(_ATAN_HI[4] + _ATAN_LO[4])  # fdlibm's atanhi[3] + atanlo[3]
 _AT0 = _from_bits(0x3FD555555555550D)  # 3.33333333333329318027e-01
 _AT1 = _from_bits(0xBFC999999998EBC4)  # -1.99999999998764832476e-01
 _AT2 = _from_bits(0x3FC24924920083FF)  # 1.42857142725034663711e-01
@@ -278,9 +289,12 @@ def _kernel_cos(x, y):
         return 1.0
     z = x * x
     r = z * (_C1 + z * (_C2 + z * (_C3 + z * (_C4 + z * (_C5 + z * _C6)))))
+    # fdlibm returns 1 - (z/2 - (z*r - x*y)) for |x| < 0.3 and a - (hz - (z*r - x*y)) with
+    # hz = z/2 - qx, a = 1 - qx otherwise.  With qx = 0 the second expression is exactly
+    # the first (1 - 0 and z/2 - 0 are exact), so one expression and a select serve all.
     if ix < 0x3FD33333:  # |x| < 0.3
-        return 1.0 - (0.5 * z - (z * r - x * y))
-    if ix > 0x3FE90000:  # |x| > 0.78125
+        qx = 0.0
+    elif ix > 0x3FE90000:  # |x| > 0.78125
         qx = 0.28125
     else:
         qx = _from_words(ix - 0x00200000, 0)  # |x| / 4, chopped
@@ -442,6 +456,10 @@ def _kernel_rem_pio2(tx0, tx1, tx2, nx, e0):
     return n & 7, y0, y1
 
 
+# Inlined into sin/cos at numba-IR level: LLVM would leave it a call, and the call plus the
+# tuple returned through memory cost about 2 ns of a 15 ns sin.  (Only this helper: inlining
+# the public functions into every caller multiplies compile times and provokes numba's
+# "variable not in scope" warnings.)
 @register_jitable(inline="always")
 def _rem_pio2(x):
     """fdlibm's ``__ieee754_rem_pio2``: returns ``(n, y0, y1)``, x - n*pi/2 = y0 + y1."""
@@ -506,7 +524,7 @@ def _rem_pio2(x):
 
 @register_jitable
 def _rem_pio2_large(x, hx, ix):
-    """``__ieee754_rem_pio2`` for |x| > 2**19 * pi/2 (kept out of line: rare and bulky)."""
+    """``_rem_pio2`` for finite |x| > 2**19 * pi/2 (rare: not inlined into sin/cos)."""
     # z = scalbn(|x|, ilogb(x) - 23), cut into three 24-bit chunks
     e0 = (ix >> 20) - 1046
     z = _from_words(ix - (e0 << 20), _low_word(x))
@@ -538,6 +556,7 @@ def sin(x):
     if ix >= 0x7FF00000:  # sin(Inf or NaN) is NaN
         return x - x
     n, y0, y1 = _rem_pio2(x)
+    # fdlibm's switch on n & 3: sin, cos, -sin, -cos (one copy of each kernel)
     if n & 1:
         r = _kernel_cos(y0, y1)
     else:
@@ -554,6 +573,7 @@ def cos(x):
     if ix >= 0x7FF00000:  # cos(Inf or NaN) is NaN
         return x - x
     n, y0, y1 = _rem_pio2(x)
+    # fdlibm's switch on n & 3: cos, -sin, -cos, sin
     if n & 1:
         r = _kernel_sin(y0, y1, 1)
     else:
@@ -562,6 +582,26 @@ def cos(x):
 
 
 @register_jitable
+def sincos(x):
+    """``(StrictMath.sin(x), StrictMath.cos(x))`` sharing one argument reduction."""
+    ix = _high_word(x) & 0x7FFFFFFF
+    if ix <= 0x3FE921FB:  # |x| ~< pi/4
+        return _kernel_sin(x, 0.0, 0), _kernel_cos(x, 0.0)
+    if ix >= 0x7FF00000:
+        nan = x - x
+        return nan, nan
+    n, y0, y1 = _rem_pio2(x)
+    ks = _kernel_sin(y0, y1, 1)
+    kc = _kernel_cos(y0, y1)
+    if n & 1:
+        sv, cv = kc, ks
+    else:
+        sv, cv = ks, kc
+    return (-sv if n & 2 else sv), (-cv if (n + 1) & 2 else cv)
+
+
+# error_model="numpy" drops numba's divide-by-zero checks; no divisor here can be zero.
+@register_jitable(error_model="numpy")
 def atan(x):
     """``StrictMath.atan(x)``."""
     hx = _high_word(x)
@@ -572,43 +612,40 @@ def atan(x):
         if hx > 0:
             return _ATAN_INF
         return -_ATAN_INF
-    if ix < 0x3FDC0000:  # |x| < 0.4375
-        if ix < 0x3E200000:  # |x| < 2**-29: atan(x) rounds to x
-            return x
-        idx = -1
-    else:
-        x = abs(x)
-        if ix < 0x3FF30000:  # |x| < 1.1875
-            if ix < 0x3FE60000:  # 7/16 <= |x| < 11/16
-                idx = 0
-                x = (2.0 * x - 1.0) / (2.0 + x)
-            else:  # 11/16 <= |x| < 19/16
-                idx = 1
-                x = (x - 1.0) / (x + 1.0)
-        elif ix < 0x40038000:  # |x| < 2.4375
-            idx = 2
-            x = (x - 1.5) / (1.0 + 1.5 * x)
-        else:  # 2.4375 <= |x| < 2**66
-            idx = 3
-            x = -1.0 / x
+    if ix < 0x3E200000:  # |x| < 2**-29: atan(x) rounds to x
+        return x
+    # fdlibm picks one of five intervals of |x|:
+    #   i = 0          |x| < 7/16   t = |x|       (fdlibm returns x - x*(s1 + s2))
+    #   i = 1   7/16 <= |x| < 11/16  t = (2|x| - 1) / (2 + |x|)
+    #   i = 2  11/16 <= |x| < 19/16  t = (|x| - 1) / (1 + |x|)
+    #   i = 3  19/16 <= |x| < 39/16  t = (|x| - 1.5) / (1 + 1.5|x|)
+    #   i = 4  39/16 <= |x| < 2**66  t = -1 / |x|
+    # and for i > 0 returns +-(atanhi - ((t*(s1 + s2) - atanlo) - t)).  All five are
+    # (a*|x| - b) / (a + b*|x|) with the table's a, b: the multiplications by 0 and 1 and
+    # the additions of 0 are exact, so t is bit for bit fdlibm's; likewise with hi = lo = 0
+    # the result expression is exactly t - t*(s1 + s2).  Looking the interval up instead of
+    # branching on it saves mispredictions on arguments of random size (as in atan2).
+    i = (ix >= 0x3FDC0000) + (ix >= 0x3FE60000) + (ix >= 0x3FF30000) + (ix >= 0x40038000)
+    a = float(_ATAN_RED_A[i])
+    b = float(_ATAN_RED_B[i])
+    ax = abs(x)
+    t = (a * ax - b) / (a + b * ax)
     # end of argument reduction
-    z = x * x
+    z = t * t
     w = z * z
     # the sum of aT[i] z**(i+1), split into odd and even polynomials
     s1 = z * (_AT0 + w * (_AT2 + w * (_AT4 + w * (_AT6 + w * (_AT8 + w * _AT10)))))
     s2 = w * (_AT1 + w * (_AT3 + w * (_AT5 + w * (_AT7 + w * _AT9))))
-    if idx < 0:
-        return x - x * (s1 + s2)
-    z = float(_ATANHI[idx]) - ((x * (s1 + s2) - float(_ATANLO[idx])) - x)
+    z = float(_ATAN_HI[i]) - ((t * (s1 + s2) - float(_ATAN_LO[i])) - t)
     return -z if hx < 0 else z
 
 
-@register_jitable
+@register_jitable(error_model="numpy")  # y / x is only computed for x != 0
 def atan2(y, x):
     """``StrictMath.atan2(y, x)``: the angle of the point (x, y)."""
-    if x != x or y != y:  # x or y is NaN
+    if x != x or y != y:  # x or y is NaN (fdlibm tests (ix | ((lx | -lx) >> 31)) > 0x7ff00000)
         return x + y
-    if x == 1.0:
+    if x == 1.0:  # fdlibm: ((hx - 0x3ff00000) | lx) == 0
         return atan(y)
     hx = _high_word(x)
     hy = _high_word(y)
@@ -652,10 +689,8 @@ def atan2(y, x):
         z = 0.0
     else:  # safe to do y/x
         z = atan(abs(y / x))
-    if m == 0:
-        return z  # atan(+, +)
-    if m == 1:
-        return -z  # atan(-, +)
-    if m == 2:
-        return _PI - (z - _PI_LO)  # atan(+, -)
-    return (z - _PI_LO) - _PI  # atan(-, -)
+    # fdlibm: atan(+, +) = z, atan(-, +) = -z, atan(+, -) = pi - (z - pi_lo) and
+    # atan(-, -) = (z - pi_lo) - pi, which is exactly -(pi - (z - pi_lo)).
+    if hx < 0:
+        z = _PI - (z - _PI_LO)
+    return -z if hy < 0 else z

@@ -14,7 +14,7 @@ import math
 import numpy as np
 from numba import njit
 
-from antsoccer.sim.fdlibm import atan2, cos, sin
+from antsoccer.sim.fdlibm import atan2, cos, sin, sincos
 from antsoccer.sim.jrandom import next_double, scramble_seed
 from antsoccer.sim.state import (
     BX,
@@ -23,6 +23,8 @@ from antsoccer.sim.state import (
     C_KICK,
     C_SPEED,
     CLOCK,
+    DC,
+    DS,
     HR,
     HT,
     HX,
@@ -42,7 +44,7 @@ from antsoccer.sim.state import (
     VX,
     VY,
 )
-from antsoccer.sim.vec import best_turn, clip_rad, normalize_rad, sett, setr, setx, sety, vec
+from antsoccer.sim.vec import best_turn, clip_rad, normalize_rad, setr, sett, setx, sety, vec
 
 PI = math.pi
 _INITIAL_BALL_ANGLE = 5.5  # the original's is unseeded; it only fixes the signs of zeros
@@ -55,19 +57,27 @@ def goal_x_of(ph, k):
 
 
 @njit(cache=True)
+def set_heading(r, k, h):
+    """Store robot k's heading vector h (a vec tuple) and the cos/sin of its direction."""
+    r[k, HX] = h[0]
+    r[k, HY] = h[1]
+    r[k, HR] = h[2]
+    r[k, HT] = h[3]
+    s, c = sincos(atan2(h[1], h[0]))
+    r[k, DC] = c
+    r[k, DS] = s
+
+
+@njit(cache=True)
 def place_robot(st, ph, spots, k):
     """Put robot k on its formation spot facing the opponent goal (raw atan2 heading)."""
     kick = st.ints[I_KICKOFF]
     x = spots[kick, k, 0]
     y = spots[kick, k, 1]
-    h = vec(goal_x_of(ph, k) - x, 0.0 - y)
     r = st.robots
     r[k, RX] = x
     r[k, RY] = y
-    r[k, HX] = h[0]
-    r[k, HY] = h[1]
-    r[k, HR] = h[2]
-    r[k, HT] = h[3]
+    set_heading(r, k, vec(goal_x_of(ph, k) - x, 0.0 - y))
 
 
 @njit(cache=True)
@@ -101,10 +111,8 @@ def init_world(st, ph, spots, seed):
     # the zero-length step: headings normalised; the stagnation rule fires once (avg = 0)
     r = st.robots
     for k in range(n):
-        h = sett((r[k, HX], r[k, HY], r[k, HR], r[k, HT]), normalize_rad(r[k, HT]))
-        r[k, HX] = h[0]
-        r[k, HY] = h[1]
-        r[k, HT] = h[3]
+        set_heading(r, k, sett((r[k, HX], r[k, HY], r[k, HR], r[k, HT]),
+                               normalize_rad(r[k, HT])))
     reset_ball(st, ph)
 
 
@@ -112,9 +120,9 @@ def init_world(st, ph, spots, seed):
 def can_kick(st, ph, k):
     """True when the ball centre is within kick_range of the spot kick_spot ahead of robot k."""
     r = st.robots
-    s = setr(vec(r[k, HX], r[k, HY]), ph.kick_spot)
-    dx = st.ball[BX] - (s[0] + r[k, RX])
-    dy = st.ball[BY] - (s[1] + r[k, RY])
+    # setr(vec(hx, hy), kick_spot), with the cached cos/sin of atan2(hy, hx)
+    dx = st.ball[BX] - (ph.kick_spot * r[k, DC] + r[k, RX])
+    dy = st.ball[BY] - (ph.kick_spot * r[k, DS] + r[k, RY])
     return math.sqrt(dx * dx + dy * dy) <= ph.kick_range
 
 
@@ -180,10 +188,14 @@ def ball_step(st, ph):
     dt = ph.dt
     b[CLOCK] -= dt
     v = (b[VX], b[VY], b[VR], b[VT])
-    step = vec(v[0], v[1])  # the step is rebuilt from the velocity's components
-    step = setr(step, step[2] * dt)
-    stx = step[0]
-    sty = step[1]
+    if v[0] == 0.0 and v[1] == 0.0:
+        stx = v[0]  # setr(vec(+-0, +-0), 0) keeps exactly these signed zeros
+        sty = v[1]
+    else:
+        step = vec(v[0], v[1])  # the step is rebuilt from the velocity's components
+        step = setr(step, step[2] * dt)
+        stx = step[0]
+        sty = step[1]
     L = ph.half_length
     W = ph.half_width
     G = ph.goal_half_width
@@ -275,15 +287,19 @@ def robot_step(st, ph, k):
     dt = ph.dt
     turn = best_turn(r[k, HT], c[k, C_HEADING])
     turn = max(-ph.max_turn, min(ph.max_turn, turn))
-    h = sett((r[k, HX], r[k, HY], r[k, HR], r[k, HT]), normalize_rad(r[k, HT] + turn))
-    r[k, HX] = h[0]
-    r[k, HY] = h[1]
-    r[k, HT] = h[3]
-    vel = setr(vec(h[0], h[1]), ph.max_speed * c[k, C_SPEED])
-    step = vec(vel[0], vel[1])  # the step is rebuilt from the velocity's components
-    step = setr(step, step[2] * dt)
-    stx = step[0]
-    sty = step[1]
+    set_heading(r, k, sett((r[k, HX], r[k, HY], r[k, HR], r[k, HT]),
+                           normalize_rad(r[k, HT] + turn)))
+    # vel = setr(vec(hx, hy), speed): along the cached direction of the new heading vector
+    m = ph.max_speed * c[k, C_SPEED]
+    vel = (m * r[k, DC], m * r[k, DS], m, 0.0)
+    if vel[0] == 0.0 and vel[1] == 0.0:
+        stx = vel[0]  # setr(vec(+-0, +-0), 0) keeps exactly these signed zeros
+        sty = vel[1]
+    else:
+        step = vec(vel[0], vel[1])  # the step is rebuilt from the velocity's components
+        step = setr(step, step[2] * dt)
+        stx = step[0]
+        sty = step[1]
     px = r[k, RX]
     py = r[k, RY]
     tx = px + stx

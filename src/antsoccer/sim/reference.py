@@ -214,7 +214,8 @@ class ReferenceWorld:
         spot = Vec2(rob.steer.x, rob.steer.y)
         spot.setr(self.cfg.robot.kick_spot)
         spot.add(rob.pos)
-        return distance(self.ball.pos.x, self.ball.pos.y, spot.x, spot.y) <= self.cfg.robot.kick_range
+        d = distance(self.ball.pos.x, self.ball.pos.y, spot.x, spot.y)
+        return d <= self.cfg.robot.kick_range
 
     # -- ball velocity changes -------------------------------------------------------------
     def draw_noise(self) -> float:

@@ -18,7 +18,7 @@ import math
 from numba import njit
 
 from antsoccer.sim.physics import can_kick as _can_kick
-from antsoccer.sim.state import BX, BY, HT, I_JUST_SCORED, I_TICK, RX, RY
+from antsoccer.sim.state import BX, BY, HT, I_JUST_SCORED, I_LAST_TOUCH, I_TICK, RX, RY
 from antsoccer.sim.vec import PI, clip_rad, setr, vec
 
 SURFACE_RANGE = 4.0  # m: robots farther than this are not seen (never on the standard field)
@@ -35,6 +35,17 @@ def team_range(ph, side):
 @njit(cache=True)
 def side_of(ph, k):
     return 0 if k < ph.n_west else 1
+
+
+@njit(cache=True)
+def player_number(ph, k):
+    """Player number of robot k: the j-th robot listed (j = 0, 1, ...) is (j + 1) mod n.
+
+    So with five a side the listed robots are players 1, 2, 3, 4, 0; player 0 starts on
+    the goal spot.
+    """
+    first, stop = team_range(ph, side_of(ph, k))
+    return ((k - first) + 1) % (stop - first)
 
 
 @njit(cache=True)
@@ -165,3 +176,56 @@ def distance(ax, ay, bx, by):
     dx = ax - bx
     dy = ay - by
     return math.sqrt(dx * dx + dy * dy)
+
+
+# -- additions for the learning team (Cartesian only: no polar re-derivation, cheap) -----
+
+
+@njit(cache=True)
+def last_toucher(st):
+    """Index (scene order) of the last robot that pushed or kicked the ball, -1 if none yet.
+
+    A robot is told who touched the ball last (as a referee would); with :func:`side_of`
+    a team learns whether it was itself, a teammate or an opponent.
+    """
+    return st.ints[I_LAST_TOUCH]
+
+
+@njit(cache=True)
+def ego_ball_xy(st, k):
+    """(dx, dy): the vector from robot k to the ball centre, components only (m)."""
+    return st.ball[BX] - st.robots[k, RX], st.ball[BY] - st.robots[k, RY]
+
+
+@njit(cache=True)
+def sense_robot_centres(st, ph, k, mates, opps):
+    """Like :func:`sense_robots`, but vectors (dx, dy) to the robots' *centres*.
+
+    The same information as the surface vectors (a surface vector extended by the known
+    robot radius), without the polar form: fills mates[i, 0:2] / opps[i, 0:2] in scene
+    order (k itself skipped) and returns (n_mates, n_opps); both 0 on the first control
+    call of a game, as for :func:`sense_robots`.
+    """
+    if st.ints[I_TICK] == 0:
+        return 0, 0
+    side = side_of(ph, k)
+    n_m = 0
+    n_o = 0
+    r = st.robots
+    far = SURFACE_RANGE + ph.robot_radius  # the same range rule as sense_robots
+    for j in range(ph.n_west + ph.n_east):
+        if j == k:
+            continue
+        dx = r[j, RX] - r[k, RX]
+        dy = r[j, RY] - r[k, RY]
+        if dx * dx + dy * dy >= far * far:
+            continue
+        if side_of(ph, j) == side:
+            mates[n_m, 0] = dx
+            mates[n_m, 1] = dy
+            n_m += 1
+        else:
+            opps[n_o, 0] = dx
+            opps[n_o, 1] = dy
+            n_o += 1
+    return n_m, n_o

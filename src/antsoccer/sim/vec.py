@@ -13,7 +13,7 @@ import math
 
 from numba.extending import register_jitable
 
-from antsoccer.sim.fdlibm import atan2, cos, sin
+from antsoccer.sim.fdlibm import atan2, sincos
 
 PI = math.pi
 TWO_PI = 2.0 * math.pi
@@ -108,7 +108,8 @@ def setr(a, m):
     if m < 0.0:
         t = clip_rad(t + PI)
         m = -m
-    return (m * cos(t), m * sin(t), m, t)
+    s, c = sincos(t)
+    return (m * c, m * s, m, t)
 
 
 @register_jitable
@@ -116,7 +117,8 @@ def sett(a, ang):
     """Turn to angle ``ang`` (normalised to [0, 2pi]) keeping the length."""
     ang = normalize_rad(ang)
     r = a[2]
-    return (r * cos(ang), r * sin(ang), r, ang)
+    s, c = sincos(ang)
+    return (r * c, r * s, r, ang)
 
 
 @register_jitable

@@ -1,0 +1,5 @@
+import sys
+
+from antsoccer.cli import main
+
+sys.exit(main())

@@ -1,0 +1,118 @@
+"""Throughput and start-up benchmarks (``antsoccer bench``), outside the test suite.
+
+Every figure is measured here, on this machine, in this process, on one core:
+simulated seconds per wall second of two-minute games between built-in teams, and,
+as the in-process baseline, the same GoToBall mirror stepped by the pure-Python
+reference world (:mod:`antsoccer.sim.reference`).  Start-up is measured in fresh
+processes: *cold* with an empty numba cache (compilation included), *warm* reusing it.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+from antsoccer.config import MatchConfig
+from antsoccer.teams.registry import get_team, team_names
+
+#: (west, east) pairs measured, in order; those whose teams are not registered are skipped.
+CASES = (
+    ("gotoball", "gotoball"),
+    ("null", "gotoball"),
+    ("brian", "schema"),
+    ("aik", "schema"),
+    ("market", "schema"),
+    ("braitenberg", "brian"),
+)
+#: The original Java simulator's speed on this machine (simulated s per wall s), as
+#: measured by the issue's authors; printed for comparison only.
+ORIGINAL_SPEED = {("gotoball", "gotoball"): 2000.0, ("brian", "schema"): 650.0}
+
+
+def available_cases():
+    names = set(team_names())
+    return [c for c in CASES if c[0] in names and c[1] in names]
+
+
+def measure_case(west: str, east: str, min_seconds: float = 1.0, length_s: float = 120.0,
+                 seed: int = 0) -> dict:
+    """Play two-minute games for at least `min_seconds` of wall time (after a warm-up)."""
+    from antsoccer.match import Game
+
+    cfg = MatchConfig().with_(rules=MatchConfig().rules.__class__(length_s=length_s))
+    Game(west, east, seed, cfg).run()  # compile / warm up
+    games = 0
+    start = time.perf_counter()
+    while True:
+        Game(west, east, seed + games, cfg).run()
+        games += 1
+        wall = time.perf_counter() - start
+        if wall >= min_seconds and games >= 3:
+            break
+    sim = games * length_s
+    return {
+        "west": get_team(west).name,
+        "east": get_team(east).name,
+        "games": games,
+        "wall_s": wall,
+        "sim_seconds_per_wall_second": sim / wall,
+        "games_per_second": games / wall,
+    }
+
+
+def measure_reference(ticks: int = 400) -> dict:
+    """The pure-Python reference world stepping the GoToBall mirror (the in-process baseline)."""
+    from antsoccer.sim.reference import ReferenceWorld, atan2
+
+    world = ReferenceWorld(MatchConfig(), seed=0)
+    start = time.perf_counter()
+    for _ in range(ticks):
+        b = world.ball.pos
+        headings = [atan2(b.y - r.pos.y, b.x - r.pos.x) for r in world.robots]
+        kicks = [world.can_kick(r) for r in world.robots]
+        world.step(headings, [1.0] * len(world.robots), kicks)
+    wall = time.perf_counter() - start
+    return {"ticks": ticks, "sim_seconds_per_wall_second": ticks * world.dt / wall}
+
+
+_STARTUP = (
+    "import time; t = time.perf_counter(); "
+    "from antsoccer.match import play_game; play_game('gotoball', 'gotoball', 0); "
+    "print(time.perf_counter() - t)"
+)
+
+
+def measure_startup(cache_dir: str) -> float:
+    """Seconds from import to the end of one game in a fresh process with this numba cache."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir)
+    out = subprocess.run([sys.executable, "-c", _STARTUP], env=env, capture_output=True,
+                         text=True, check=True)
+    return float(out.stdout.strip().splitlines()[-1])
+
+
+def run_bench(min_seconds: float = 1.0, startup: bool = True, progress=None) -> dict:
+    result = {"cases": [], "reference": None, "cold_start_s": None, "warm_start_s": None}
+    if startup:
+        with tempfile.TemporaryDirectory(prefix="antsoccer-numba-") as cache:
+            if progress:
+                progress("cold start (compiling into an empty numba cache)")
+            result["cold_start_s"] = measure_startup(cache)
+            if progress:
+                progress("warm start (reusing that cache)")
+            result["warm_start_s"] = measure_startup(cache)
+    if progress:
+        progress("reference world (pure Python baseline)")
+    result["reference"] = measure_reference()
+    base = result["reference"]["sim_seconds_per_wall_second"]
+    for west, east in available_cases():
+        if progress:
+            progress(f"{west} vs {east}")
+        case = measure_case(west, east, min_seconds=min_seconds)
+        case["ratio_to_reference"] = case["sim_seconds_per_wall_second"] / base
+        original = ORIGINAL_SPEED.get((west, east))
+        case["original_java_sim_seconds_per_wall_second"] = original
+        result["cases"].append(case)
+    return result

@@ -1,0 +1,1 @@
+"""Sub-commands of the ``antsoccer`` command line (see :mod:`antsoccer.cli`)."""

@@ -1,0 +1,51 @@
+"""``antsoccer bench``: measured simulation speed and start-up time on this machine."""
+
+from __future__ import annotations
+
+import platform
+
+from antsoccer.commands.common import positive_float, print_json
+
+NAME = "bench"
+HELP = ("measure simulated seconds per wall second (one core) of two-minute games, "
+        "against the pure-Python reference in the same process, and start-up times")
+
+
+def add_arguments(p) -> None:
+    p.add_argument("--seconds", type=positive_float, default=1.0,
+                   help="minimum wall time per case (default 1)")
+    p.add_argument("--no-startup", action="store_true",
+                   help="skip the cold/warm start measurements (fresh processes)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+def run(args) -> int:
+    import sys
+
+    from antsoccer.bench import run_bench
+
+    def note(msg):
+        if not args.json:
+            print(f"  measuring {msg} ...", file=sys.stderr)
+
+    result = run_bench(args.seconds, startup=not args.no_startup, progress=note)
+    result["machine"] = {"python": platform.python_version(), "cpu": platform.processor()
+                         or platform.machine()}
+    if args.json:
+        print_json(result)
+        return 0
+    ref = result["reference"]["sim_seconds_per_wall_second"]
+    print(f"{'case':<24}{'sim s / wall s':>16}{'2-min games/s':>15}{'x reference':>13}"
+          f"{'x original':>12}")
+    for c in result["cases"]:
+        orig = c["original_java_sim_seconds_per_wall_second"]
+        ratio = f"{c['sim_seconds_per_wall_second'] / orig:.1f}" if orig else "-"
+        print(f"{c['west'] + ' vs ' + c['east']:<24}{c['sim_seconds_per_wall_second']:>16,.0f}"
+              f"{c['games_per_second']:>15.1f}{c['ratio_to_reference']:>13,.0f}{ratio:>12}")
+    print(f"reference (pure Python) gotoball vs gotoball: {ref:,.1f} sim s / wall s")
+    if result["cold_start_s"] is not None:
+        print(f"cold start (compile included): {result['cold_start_s']:.1f} s; "
+              f"warm start (numba cache): {result['warm_start_s']:.2f} s")
+    print("'x original': against the original Java TeamBots on this machine, as reported "
+          "(GoToBall mirror ~2,000, BrianTeam vs SchemaDemo ~650 sim s / wall s)")
+    return 0

@@ -1,0 +1,1 @@
+"""Looking at games: drawing recorded frames and exporting them (never steps physics)."""
