@@ -23,6 +23,7 @@ from antsoccer.sim.state import (
     C_KICK,
     C_SPEED,
     CLOCK,
+    DA,
     DC,
     DS,
     HR,
@@ -58,12 +59,38 @@ def goal_x_of(ph, k):
 
 @njit(cache=True)
 def set_heading(r, k, h):
-    """Store robot k's heading vector h (a vec tuple) and the cos/sin of its direction."""
+    """Store robot k's heading vector h (a vec tuple) and its direction's angle, cos, sin."""
     r[k, HX] = h[0]
     r[k, HY] = h[1]
     r[k, HR] = h[2]
     r[k, HT] = h[3]
-    s, c = sincos(atan2(h[1], h[0]))
+    d = atan2(h[1], h[0])
+    s, c = sincos(d)
+    r[k, DA] = d
+    r[k, DC] = c
+    r[k, DS] = s
+
+
+@njit(cache=True)
+def turn_heading_to(r, k, ang):
+    """``sett(ang)`` on robot k's heading vector (ang in [0, 2pi]), keeping the cache.
+
+    Exact shortcuts: an unchanged vector keeps its cached direction; a direction atan2
+    equal to `ang` reuses sett's own sine and cosine.
+    """
+    s, c = sincos(ang)
+    hr = r[k, HR]
+    hx = hr * c
+    hy = hr * s
+    r[k, HT] = ang
+    if hx == r[k, HX] and hy == r[k, HY]:
+        return
+    r[k, HX] = hx
+    r[k, HY] = hy
+    d = atan2(hy, hx)
+    if d != ang:
+        s, c = sincos(d)
+    r[k, DA] = d
     r[k, DC] = c
     r[k, DS] = s
 
@@ -111,8 +138,7 @@ def init_world(st, ph, spots, seed):
     # the zero-length step: headings normalised; the stagnation rule fires once (avg = 0)
     r = st.robots
     for k in range(n):
-        set_heading(r, k, sett((r[k, HX], r[k, HY], r[k, HR], r[k, HT]),
-                               normalize_rad(r[k, HT])))
+        turn_heading_to(r, k, normalize_rad(r[k, HT]))
     reset_ball(st, ph)
 
 
@@ -166,12 +192,14 @@ def control_phase(st, ph):
 @njit(cache=True)
 def _in_corner(ph, x, y, limit):
     """Is (x, y) within `limit` of a corner-disc centre (corner_radius added by the caller)?"""
+    far = (ph.corner_radius + limit + 1e-6) * (ph.corner_radius + limit + 1e-6)
     for i in range(4):
         cx = ph.corner_x if i < 2 else -ph.corner_x
         cy = ph.corner_y if i % 2 == 0 else -ph.corner_y
         dx = x - cx
         dy = y - cy
-        if math.sqrt(dx * dx + dy * dy) - ph.corner_radius < limit:
+        d2 = dx * dx + dy * dy
+        if d2 < far and math.sqrt(d2) - ph.corner_radius < limit:
             return True
     return False
 
@@ -188,14 +216,19 @@ def ball_step(st, ph):
     dt = ph.dt
     b[CLOCK] -= dt
     v = (b[VX], b[VY], b[VR], b[VT])
+    st_t = np.nan  # the angle whose sine and cosine are in st_s, st_c
+    st_s = 0.0
+    st_c = 0.0
     if v[0] == 0.0 and v[1] == 0.0:
         stx = v[0]  # setr(vec(+-0, +-0), 0) keeps exactly these signed zeros
         sty = v[1]
     else:
-        step = vec(v[0], v[1])  # the step is rebuilt from the velocity's components
-        step = setr(step, step[2] * dt)
-        stx = step[0]
-        sty = step[1]
+        # the step is rebuilt from the velocity's components: setr(vec(vx, vy), |v| dt)
+        st_t = atan2(v[1], v[0])
+        st_s, st_c = sincos(st_t)
+        sm = math.sqrt(v[0] * v[0] + v[1] * v[1]) * dt
+        stx = sm * st_c
+        sty = sm * st_s
     L = ph.half_length
     W = ph.half_width
     G = ph.goal_half_width
@@ -219,6 +252,7 @@ def ball_step(st, ph):
     tx = b[BX] + stx
     ty = b[BY] + sty
     # contact: the first obstacle in order (corner discs, then robots) reflects the ball
+    far = (ph.corner_radius + 1e-6) * (ph.corner_radius + 1e-6)
     hit = False
     ox = 0.0
     oy = 0.0
@@ -227,7 +261,8 @@ def ball_step(st, ph):
         cy = ph.corner_y if i % 2 == 0 else -ph.corner_y
         dx = tx - cx
         dy = ty - cy
-        if math.sqrt(dx * dx + dy * dy) <= ph.corner_radius:
+        d2 = dx * dx + dy * dy
+        if d2 < far and math.sqrt(d2) <= ph.corner_radius:
             hit = True
             ox = cx
             oy = cy
@@ -251,10 +286,13 @@ def ball_step(st, ph):
     else:
         b[BX] = tx
         b[BY] = ty
-    v = setr(v, max(0.0, v[2] - ph.decel_step))
-    b[VX] = v[0]
-    b[VY] = v[1]
-    b[VR] = v[2]
+    # deceleration: setr along the stored angle (reusing the step's sine and cosine)
+    speed = max(0.0, v[2] - ph.decel_step)
+    if v[3] != st_t:
+        st_s, st_c = sincos(v[3])
+    b[VX] = speed * st_c
+    b[VY] = speed * st_s
+    b[VR] = speed
     b[VT] = v[3]
     x = b[BX]
     y = b[BY]
@@ -287,8 +325,7 @@ def robot_step(st, ph, k):
     dt = ph.dt
     turn = best_turn(r[k, HT], c[k, C_HEADING])
     turn = max(-ph.max_turn, min(ph.max_turn, turn))
-    set_heading(r, k, sett((r[k, HX], r[k, HY], r[k, HR], r[k, HT]),
-                           normalize_rad(r[k, HT] + turn)))
+    turn_heading_to(r, k, normalize_rad(r[k, HT] + turn))
     # vel = setr(vec(hx, hy), speed): along the cached direction of the new heading vector
     m = ph.max_speed * c[k, C_SPEED]
     vel = (m * r[k, DC], m * r[k, DS], m, 0.0)
@@ -296,10 +333,15 @@ def robot_step(st, ph, k):
         stx = vel[0]  # setr(vec(+-0, +-0), 0) keeps exactly these signed zeros
         sty = vel[1]
     else:
-        step = vec(vel[0], vel[1])  # the step is rebuilt from the velocity's components
-        step = setr(step, step[2] * dt)
-        stx = step[0]
-        sty = step[1]
+        # the step is rebuilt from the velocity's components: setr(vec(vx, vy), |v| dt)
+        vt = atan2(vel[1], vel[0])
+        if vt == r[k, DA]:
+            vs, vc = r[k, DS], r[k, DC]
+        else:
+            vs, vc = sincos(vt)
+        sm = math.sqrt(vel[0] * vel[0] + vel[1] * vel[1]) * dt
+        stx = sm * vc
+        sty = sm * vs
     px = r[k, RX]
     py = r[k, RY]
     tx = px + stx

@@ -15,11 +15,11 @@ import numpy as np
 from antsoccer.config import MatchConfig
 from antsoccer.sim.formation import player_numbers, spots
 
-# Robot columns of WorldState.robots (float64[N, 8]): position, the heading *vector*
-# (whose length is the distance to the opponent goal at the robot's last reset), and the
-# cosine and sine of its direction atan2(hy, hx), cached because the velocity and the kick
-# spot are built along that direction.
-RX, RY, HX, HY, HR, HT, DC, DS = range(8)
+# Robot columns of WorldState.robots (float64[N, 9]): position, the heading *vector*
+# (whose length is the distance to the opponent goal at the robot's last reset), and its
+# direction atan2(hy, hx) with that angle's cosine and sine, cached because the velocity
+# and the kick spot are built along that direction.
+RX, RY, HX, HY, HR, HT, DC, DS, DA = range(9)
 # Ball entries of WorldState.ball (float64[8]).
 BX, BY, VX, VY, VR, VT, CLOCK, STAG = range(8)
 # Integer entries of WorldState.ints (int64[8]).
@@ -31,8 +31,8 @@ C_HEADING, C_SPEED, C_KICK = range(3)
 class WorldState(NamedTuple):
     """Mutable per-step state (arrays are changed in place by the kernels).
 
-    robots:   float64[N, 8]  x, y (m), heading vector hx, hy, hr (m), ht (rad), and
-                             cos, sin of atan2(hy, hx) (a cache kept by the physics)
+    robots:   float64[N, 9]  x, y (m), heading vector hx, hy, hr (m), ht (rad), and
+                             cos, sin and angle of atan2(hy, hx) (a cache of the physics)
     ball:     float64[8]     x, y (m), velocity vx, vy, vr (m/s), stored angle vt (rad),
                              shot clock (s), stagnation average (m)
     ints:     int64[8]       tick, West score, East score, team to kick off (0 W / 1 E),
@@ -139,7 +139,7 @@ def players_of(cfg: MatchConfig) -> np.ndarray:
 
 def empty_state(n_robots: int) -> WorldState:
     return WorldState(
-        robots=np.zeros((n_robots, 8)),
+        robots=np.zeros((n_robots, 9)),
         ball=np.zeros(8),
         ints=np.zeros(8, np.int64),
         commands=np.zeros((n_robots, 3)),
