@@ -64,7 +64,7 @@ def note_goal(st, goals, n_goals):
     return n_goals
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # no reference counting: the whole loop allocates nothing
 def run_game(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps, goals,
              rec_robots, rec_ball, rec_score, rec_aux):
     """Play all remaining ticks of a game between two built-in teams. Returns the goal count."""

@@ -34,7 +34,7 @@ import struct
 import numpy as np
 from llvmlite import ir
 from numba import types
-from numba.extending import intrinsic, overload, register_jitable
+from numba.extending import intrinsic, lower_builtin, overload, register_jitable, type_callable
 
 __all__ = ["atan", "atan2", "cos", "sin"]
 
@@ -117,25 +117,53 @@ def _scalbn(x, n):
     return x * _from_words((0x3FF + n) << 20, 0)
 
 
-# Scratch arrays for the large-argument reduction (lists in Python, arrays in numba).
+# Scratch arrays for the large-argument reduction: lists in Python; in compiled code,
+# buffers on the stack (so that kernels compiled without numba's allocator, _nrt=False,
+# can use it too, and nothing is allocated on the heap).
 
 
-def _float_scratch(n):
-    return [0.0] * n
+def _float_scratch3():
+    return [0.0] * 3
 
 
-def _int_scratch(n):
-    return [0] * n
+def _float_scratch20():
+    return [0.0] * 20
 
 
-@overload(_float_scratch)
-def _float_scratch_jit(n):
-    return lambda n: np.zeros(n, np.float64)
+def _int_scratch20():
+    return [0] * 20
 
 
-@overload(_int_scratch)
-def _int_scratch_jit(n):
-    return lambda n: np.zeros(n, np.int64)
+def _compile_as_stack_array(func, dtype, llvm_type, size):
+    """Inside compiled code, ``func()`` becomes a zeroed dtype[size] array on the stack.
+
+    Typed and lowered as a builtin (not a compiled function that returns an array), so
+    that it works without numba's allocator too (kernels compiled with ``_nrt=False``).
+    """
+    aryty = types.Array(dtype, 1, "C")
+
+    @type_callable(func)
+    def _type(context):
+        return lambda: aryty
+
+    @lower_builtin(func)
+    def _lower(context, builder, sig, args):
+        from numba.core import cgutils
+        from numba.np.arrayobj import make_array, populate_array
+
+        ptr = cgutils.alloca_once(builder, llvm_type, size=size)  # in the entry block
+        cgutils.memset(builder, ptr, ir.Constant(ir.IntType(64), size * 8), 0)
+        ary = make_array(aryty)(context, builder)
+        intp = context.get_value_type(types.intp)
+        populate_array(ary, data=ptr, shape=[ir.Constant(intp, size)],
+                       strides=[ir.Constant(intp, 8)], itemsize=ir.Constant(intp, 8),
+                       meminfo=None)
+        return ary._getvalue()
+
+
+_compile_as_stack_array(_float_scratch3, types.float64, ir.DoubleType(), 3)
+_compile_as_stack_array(_float_scratch20, types.float64, ir.DoubleType(), 20)
+_compile_as_stack_array(_int_scratch20, types.int64, ir.IntType(64), 20)
 
 
 # ---------------------------------------------------------------------------------------
@@ -312,14 +340,14 @@ def _kernel_rem_pio2(tx0, tx1, tx2, nx, e0):
     """
     jk = 4
     jp = jk
-    x = _float_scratch(3)
+    x = _float_scratch3()
     x[0] = tx0
     x[1] = tx1
     x[2] = tx2
-    f = _float_scratch(20)
-    q = _float_scratch(20)
-    fq = _float_scratch(20)
-    iq = _int_scratch(20)
+    f = _float_scratch20()
+    q = _float_scratch20()
+    fq = _float_scratch20()
+    iq = _int_scratch20()
 
     # determine jx, jv, q0 (note that 3 > q0); C's truncating division equals floor
     # division here because a negative quotient is clamped to zero anyway
