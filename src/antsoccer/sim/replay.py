@@ -47,7 +47,7 @@ def state_error(st, ph, ball, robots, score):
     return same, err
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)  # allocation-free: no reference counting
 def replay_commands(st, ph, spots, ball, robots, commands, score, kick_mismatch):
     """Feed logged commands tick by tick; returns (first divergent tick or -1, max error).
 
