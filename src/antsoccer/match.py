@@ -33,7 +33,7 @@ from antsoccer.sim.state import (
     players_of,
 )
 from antsoccer.teams.base import Team, build_view
-from antsoccer.teams.dispatch import decide_team
+from antsoccer.teams.dispatch import decide_both, decide_team
 from antsoccer.teams.registry import TeamSpec, get_team
 
 MAX_GOALS = 4096
@@ -73,8 +73,7 @@ def run_game(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps, goals,
     while st.ints[I_TICK] < ph.n_ticks:
         if record:
             record_frame(st, ph, st.ints[I_TICK], rec_robots, rec_ball, rec_score, rec_aux, aux)
-        decide_team(wid, st, ph, 0, wf, wi, aux, mates, opps)
-        decide_team(eid, st, ph, 1, ef, ei, aux, mates, opps)
+        decide_both(st, ph, wid, eid, wf, wi, ef, ei, aux, mates, opps)
         physics_step(st, ph, spots)
         n_goals = note_goal(st, goals, n_goals)
     return n_goals

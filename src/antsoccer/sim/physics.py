@@ -109,10 +109,16 @@ def place_robot(st, ph, spots, k):
 
 @njit(cache=True)
 def reset_ball(st, ph):
-    """Ball to the centre spot, zero speed along its stored angle, shot clock full."""
+    """Ball to the centre spot, zero speed along its stored angle, shot clock full.
+
+    The original re-centres with ``position.setr(0)``: the zeros keep the signs of the
+    cosine and sine of the position's angle (atan2 of the position, when it is not zero).
+    """
     b = st.ball
-    b[BX] = 0.0
-    b[BY] = 0.0
+    if b[BX] != 0.0 or b[BY] != 0.0:
+        s, c = sincos(atan2(b[BY], b[BX]))
+        b[BX] = 0.0 * c
+        b[BY] = 0.0 * s
     v = setr((b[VX], b[VY], b[VR], b[VT]), 0.0)
     b[VX] = v[0]
     b[VY] = v[1]

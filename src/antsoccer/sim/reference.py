@@ -99,12 +99,13 @@ class Vec2:
         self._rederive()
 
     def setr(self, m: float) -> None:
+        # the components use m as given; a negative length then flips the stored angle
+        self.x = m * cos(self.t)
+        self.y = m * sin(self.t)
         if m < 0:
             self.t = clip_rad(self.t + PI)
             m = -m
         self.r = m
-        self.x = m * cos(self.t)
-        self.y = m * sin(self.t)
 
     def sett(self, a: float) -> None:
         a = normalize_rad(a)
@@ -242,7 +243,7 @@ class ReferenceWorld:
         return True
 
     def reset_ball(self) -> None:
-        self.ball.pos = Vec2(0.0, 0.0)
+        self.ball.pos.setr(0.0)  # the zeros keep the signs of the position's direction
         self.ball.vel.setr(0.0)
         self.ball.shot_clock = self.cfg.rules.shot_clock_s
 

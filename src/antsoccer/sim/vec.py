@@ -103,13 +103,18 @@ def sety(a, y):
 
 @register_jitable
 def setr(a, m):
-    """Rescale to length m along the stored angle; a negative m flips the direction."""
+    """Rescale to length m along the stored angle; a negative m flips the direction.
+
+    As the original: the components are m*cos(t), m*sin(t) with m as given, and only then
+    is a negative length turned into a flipped angle (t + pi, clipped) and a positive r.
+    """
     t = a[3]
-    if m < 0.0:
-        t = clip_rad(t + PI)
-        m = -m
     s, c = sincos(t)
-    return (m * c, m * s, m, t)
+    x = m * c
+    y = m * s
+    if m < 0.0:
+        return (x, y, -m, clip_rad(t + PI))
+    return (x, y, m, t)
 
 
 @register_jitable

@@ -9,9 +9,10 @@ for recordings (e.g. action or role), ``mates``/``opps`` float64[N, 4] scratch b
 
 from numba import njit
 
-from antsoccer.teams import gotoball, null
+from antsoccer.teams import aik, basic, brian, gotoball, null, schema_demo
 
 EMPTY, NULL, GOTOBALL = 0, 1, 2
+BASIC, SCHEMA, BRIAN, AIK = 3, 4, 5, 6
 
 
 @njit(cache=True)
@@ -20,3 +21,22 @@ def decide_team(tid, st, ph, side, fmem, imem, aux, mates, opps):
         gotoball.decide(st, ph, side, fmem, imem, aux, mates, opps)
     elif tid == NULL:
         null.decide(st, ph, side, fmem, imem, aux, mates, opps)
+    elif tid == BASIC:
+        basic.decide(st, ph, side, fmem, imem, aux, mates, opps)
+    elif tid == SCHEMA:
+        schema_demo.decide(st, ph, side, fmem, imem, aux, mates, opps)
+    elif tid == BRIAN:
+        brian.decide(st, ph, side, fmem, imem, aux, mates, opps)
+    elif tid == AIK:
+        aik.decide(st, ph, side, fmem, imem, aux, mates, opps)
+
+
+@njit(cache=True)
+def decide_both(st, ph, wid, eid, wf, wi, ef, ei, aux, mates, opps):
+    """Both teams' decisions, West first.  The side is a run-time integer: literal sides
+    (``decide_team(wid, st, ph, 0, ...)``) make numba compile every kernel once per literal."""
+    for side in range(2):
+        if side == 0:
+            decide_team(wid, st, ph, side, wf, wi, aux, mates, opps)
+        else:
+            decide_team(eid, st, ph, side, ef, ei, aux, mates, opps)

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from antsoccer.errors import UnknownTeamError
-from antsoccer.teams import dispatch
+from antsoccer.teams import aik, dispatch
 
 
 def no_memory(cfg, side: int, seed: int):
@@ -77,3 +77,11 @@ register(TeamSpec("null", "NullTeam: five robots that never move (the paper's se
                   dispatch.NULL, aliases=("nullteam",)))
 register(TeamSpec("gotoball", "GoToBall: everyone drives at the ball and kicks when it can",
                   dispatch.GOTOBALL, aliases=("gotoballteam",)))
+register(TeamSpec("basic", "BasicTeam: role spots round the ball, a goalie, kicks whenever it can",
+                  dispatch.BASIC, aliases=("basicteam",)))
+register(TeamSpec("schema", "SchemaDemo: Clay motor schemas (get behind the ball, avoid teammates)",
+                  dispatch.SCHEMA, aliases=("schemademo",)))
+register(TeamSpec("brian", "BrianTeam: homogeneous dribblers that shoot from near (+-0.685, 0)",
+                  dispatch.BRIAN, aliases=("brianteam",)))
+register(TeamSpec("aik", "AIKHomoG: attackers with free-direction aiming, force-field supporters",
+                  dispatch.AIK, aliases=("aikhomog",), make_memory=aik.make_memory))

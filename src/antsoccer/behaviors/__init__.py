@@ -1,0 +1,1 @@
+"""Reusable behaviour building blocks (force fields) for the compiled teams."""

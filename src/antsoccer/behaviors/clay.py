@@ -1,0 +1,199 @@
+"""TeamBots' Clay motor schemas as compiled force-field functions (``opponents.md`` 4.2, 7).
+
+Vectors are TeamBots 4-tuples ``(x, y, r, t)`` (m, rad; see :mod:`antsoccer.sim.vec`),
+egocentric in global axes; lists of vectors are ``float64[N, 4]`` arrays with a count.
+Every function is ``register_jitable``: callable from plain Python and from ``@njit``
+team kernels, and allocation-free.
+
+Each schema reproduces the original operation by operation, because exact replays
+depend on it:
+
+- every schema's output is rebuilt from its components (``new Vec2(x, y)``: r by sqrt,
+  t by atan2), as Clay nodes return;
+- rescaling uses the original ``Vec2.setr`` (:func:`jsetr`): for a negative length the
+  components are ``m*cos(t), m*sin(t)`` and only then is t turned by pi;
+- :func:`avoid`'s cap: a sum longer than 1 is rescaled to the *largest single* term's
+  magnitude (it can shrink: two teammates at 0.6 each in the same direction give 0.6),
+  and a teammate inside the safety radius weighs ``HUGE``, the float32 literal
+  ``99999999999999f`` widened to double (1.00000000376832e14).
+
+Clay's per-timestamp caches are not modelled here (they only matter at time 0, where
+every node returns its initial value (1, 0); the teams handle that).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba.extending import register_jitable
+
+from antsoccer.sim.fdlibm import sincos
+from antsoccer.sim.vec import PI, best_turn, clip_rad, sett, vadd, vec
+
+#: TeamBots ``Units.HUGE``: the float literal 99999999999999f, widened to double.
+HUGE = float(np.float32(99999999999999.0))
+
+#: Clay's initial vector value, (1, 0): what every node returns at time 0.
+INITIAL = (1.0, 0.0, 1.0, 0.0)
+ZERO = (0.0, 0.0, 0.0, 0.0)
+
+
+@register_jitable
+def jsetr(v, m):
+    """The original ``Vec2.setr(m)``: x = m*cos t, y = m*sin t; if m < 0, t += pi and r = -m."""
+    t = v[3]
+    s, c = sincos(t)
+    x = m * c
+    y = m * s
+    if m < 0.0:
+        return (x, y, -m, clip_rad(t + PI))
+    return (x, y, m, t)
+
+
+@register_jitable
+def rebuild(v):
+    """``new Vec2(v.x, v.y)``: r and t re-derived from the components."""
+    return vec(v[0], v[1])
+
+
+@register_jitable
+def linear_attraction(v, cz, dz):
+    """``v_LinearAttraction_v``: v rescaled to 0 inside dz, (|v|-dz)/(cz-dz) inside cz, else 1.
+
+    With cz = dz = 0 neither test can pass, so the result is the unit vector along v.
+    """
+    r = v[2]
+    if r < dz:
+        mag = 0.0
+    elif r < cz:
+        mag = (r - dz) / (cz - dz)
+    else:
+        mag = 1.0
+    return rebuild(jsetr(v, mag))
+
+
+@register_jitable
+def avoid(obs, n, sphere, safety):
+    """``v_Avoid_va`` over the first n rows of obs (surface vectors, in list order).
+
+    Each obstacle pushes directly away with magnitude HUGE inside ``safety``,
+    (sphere - |o|)/(sphere - safety) inside ``sphere``, else 0; the pushes are summed,
+    and a sum longer than 1 is rescaled to the largest single magnitude.
+    """
+    acc = ZERO
+    max_mag = 0.0
+    for i in range(n):
+        o = (obs[i, 0], obs[i, 1], obs[i, 2], obs[i, 3])
+        r = o[2]
+        if r < safety:
+            m = -1.0 * HUGE
+        elif r < sphere:
+            m = -1.0 * (sphere - r) / (sphere - safety)
+        else:
+            m = 0.0
+        o = jsetr(o, m)
+        if abs(m) > max_mag:
+            max_mag = abs(m)
+        acc = vadd(acc, o)
+    if acc[2] > 1.0:
+        acc = jsetr(acc, max_mag)
+    return rebuild(acc)
+
+
+@register_jitable
+def _swirl_one(o, ref_t, sphere, safety):
+    """(passes the +-90 degree gate?, swirl vector) of one obstacle."""
+    delta = -best_turn(ref_t, o[3])
+    if not abs(delta) < PI / 2:
+        return False, ZERO
+    # negative delta: the obstacle is CCW of the reference, swirl clockwise; 0 goes CCW
+    o = sett(o, o[3] - PI / 2) if delta < 0.0 else sett(o, o[3] + PI / 2)
+    r = o[2]
+    if r < safety:
+        m = 1.0
+    elif r < sphere:
+        m = (sphere - r) / (sphere - safety)
+    else:
+        m = 0.0
+    return True, jsetr(o, m)
+
+
+@register_jitable
+def swirl_vv(o, ref, sphere, safety):
+    """``v_Swirl_vv``: swirl round one obstacle o, on the side away from the reference.
+
+    delta = -bestTurn(bearing(ref), bearing(o)); if |delta| < pi/2 the result points along
+    bearing(o) -+ pi/2 (clockwise when delta < 0, else counter-clockwise) with magnitude 1
+    inside ``safety``, (sphere - |o|)/(sphere - safety) inside ``sphere``, else 0;
+    otherwise it is the zero vector.
+    """
+    ok, s = _swirl_one(o, ref[3], sphere, safety)
+    if not ok:
+        return rebuild(ZERO)
+    return rebuild(vadd(ZERO, s))
+
+
+@register_jitable
+def swirl_vav(obs, n, ref, sphere, safety):
+    """``v_Swirl_vav``: the swirls of every obstacle that passes the gate, summed, and the
+    sum then (unconditionally) set to the largest single magnitude; zero if none passes."""
+    acc = ZERO
+    max_mag = 0.0
+    for i in range(n):
+        ok, s = _swirl_one((obs[i, 0], obs[i, 1], obs[i, 2], obs[i, 3]), ref[3], sphere, safety)
+        if ok:
+            if s[2] > max_mag:
+                max_mag = s[2]
+            acc = vadd(acc, s)
+    return rebuild(jsetr(acc, max_mag))
+
+
+@register_jitable
+def closest_va(obs, n):
+    """``v_Closest_va``: a copy of the shortest of the first n rows (first wins ties), or zero."""
+    best = -1
+    best_r = 0.0
+    for i in range(n):
+        if best < 0 or obs[i, 2] < best_r:
+            best = i
+            best_r = obs[i, 2]
+    if best < 0:
+        return ZERO
+    return (obs[best, 0], obs[best, 1], obs[best, 2], obs[best, 3])
+
+
+@register_jitable
+def average_va(obs, n):
+    """``v_Average_va``: the component-wise mean of the first n rows (sum, then / n), or zero."""
+    if n == 0:
+        return ZERO
+    sx = 0.0
+    sy = 0.0
+    for i in range(n):
+        sx += obs[i, 0]
+        sy += obs[i, 1]
+    return vec(sx / n, sy / n)
+
+
+@register_jitable
+def average_vv(a, b):
+    """``v_Average_vv``: (a + b) rescaled to half its length (SchemaDemo's halfway point)."""
+    s = vadd(a, b)
+    return rebuild(jsetr(s, s[2] * 0.5))
+
+
+@register_jitable
+def weighted_add(acc, w, v):
+    """One term of ``v_StaticWeightedSum_va``: acc + v rescaled to w*|v| (no normalisation)."""
+    return vadd(acc, jsetr(v, v[2] * w))
+
+
+@register_jitable
+def weighted_sum2(w0, v0, w1, v1):
+    """``v_StaticWeightedSum_va`` of two schemas."""
+    return rebuild(weighted_add(weighted_add(ZERO, w0, v0), w1, v1))
+
+
+@register_jitable
+def weighted_sum3(w0, v0, w1, v1, w2, v2):
+    """``v_StaticWeightedSum_va`` of three schemas."""
+    return rebuild(weighted_add(weighted_add(weighted_add(ZERO, w0, v0), w1, v1), w2, v2))

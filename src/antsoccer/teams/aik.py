@@ -1,0 +1,426 @@
+"""AIKHomoG (H. Younes' homogeneous team), decision-exact (``opponents.md`` 6).
+
+Every robot is an *attacker* unless a teammate is clearly nearer the ball (or is on our
+side of it and near it while I am past it).  Attackers drive (speed 1) for a kick spot
+0.042 m (R/sqrt 2) beyond the ball from the goal direction, circling round the ball,
+steering past robots with ``freeDirection``; when the ball is kickable they kick if it
+lies within 15 degrees of the free goal direction, else they turn to ``-F.t``.
+*Support* robots feel 1/d^2 repulsion from teammates and walls and 2/d^2 pulls to the
+unfilled goalie spot (x = -+1.31) and two offensive spots (+-1.096, +-0.31): below a
+net force of 1 they stop and face the ball, else they move at half speed.  Angles rad,
+distances m, vectors ego in global axes.
+
+Bugs kept: ``freeDirection`` only ever tests the first (leftmost) obstacle;
+``ObstacleList.add`` inserts a second *reference* to a shifted obstacle, removes by
+object identity and later merges change every copy (the list holds indices into an
+obstacle pool; see :func:`list_add`); the ``-F.t`` heading; the ignored kick flag; the
+support role feeding its force vector to ``freeDirection``; Java ``acos`` (fdlibm, NaN
+outside [-1, 1] and for 0/0, every comparison with NaN false).
+
+Memory (``make_memory``): fmem holds the obstacle pool (left angles, then right angles),
+imem the obstacle list (pool indices).  The list can double per insertion in the worst
+case; beyond its capacity (1024) further insertions are dropped.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+from numba.extending import register_jitable
+
+from antsoccer.sim.fdlibm import _from_bits, _from_words, _high_word, _low_word, cos, sin, sincos
+from antsoccer.sim.sensing import (
+    can_kick,
+    ego_ball,
+    ego_their_goal,
+    position,
+    sense_robots,
+    team_range,
+)
+from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED
+from antsoccer.sim.vec import PI, setr, sett, vadd, vec, vsub
+
+FIELD_WIDTH = 1.525
+FIELD_LENGTH = 2.74
+GOAL_WIDTH = 0.5
+MARGIN = 0.02
+RANGE = 0.3
+TEAMMATE_G = 1.0
+WALL_G = 1.0
+GOALIE_G = 2.0
+FORCE_LIMIT = 1.0
+R = 0.06  # abstract_robot.RADIUS
+OBSTACLE_D = R + R + MARGIN  # Obstacle(goal, p, r, ownR): d = ownR + r + MARGIN
+NEAR = 2 * R + MARGIN
+KICK_OFFSET = (1.0 / math.sqrt(2)) * R
+WIDE = 1.1 * PI / 2.0  # the near-obstacle half arc (99 degrees)
+
+POOL = 32  # obstacles per freeDirection call (at most opponents + teammates)
+LIST_CAP = 1024
+
+# ---------------------------------------------------------------------------------------
+# Java's Math.acos = StrictMath.acos = fdlibm's __ieee754_acos, bit for bit.
+# ---------------------------------------------------------------------------------------
+_PI = _from_bits(0x400921FB54442D18)
+_PIO2_HI = _from_bits(0x3FF921FB54442D18)
+_PIO2_LO = _from_bits(0x3C91A62633145C07)
+_PS0 = _from_bits(0x3FC5555555555555)
+_PS1 = _from_bits(0xBFD4D61203EB6F7D)
+_PS2 = _from_bits(0x3FC9C1550E884455)
+_PS3 = _from_bits(0xBFA48228B5688F3B)
+_PS4 = _from_bits(0x3F49EFE07501B288)
+_PS5 = _from_bits(0x3F023DE10DFDF709)
+_QS1 = _from_bits(0xC0033A271C8A2D4B)
+_QS2 = _from_bits(0x40002AE59C598AC8)
+_QS3 = _from_bits(0xBFE6066C1B8D0159)
+_QS4 = _from_bits(0x3FB3B8C5B12E9282)
+NAN = float("nan")
+
+
+@register_jitable
+def acos(x):
+    """fdlibm ``acos``: NaN (never an exception) for |x| > 1 and for NaN."""
+    hx = _high_word(x)
+    ix = hx & 0x7FFFFFFF
+    if ix >= 0x3FF00000:  # |x| >= 1, or NaN
+        if ix - 0x3FF00000 == 0 and _low_word(x) == 0:  # |x| == 1
+            if hx > 0:
+                return 0.0
+            return _PI + 2.0 * _PIO2_LO
+        return NAN
+    if ix < 0x3FE00000:  # |x| < 0.5
+        if ix <= 0x3C600000:  # |x| < 2**-57
+            return _PIO2_HI + _PIO2_LO
+        z = x * x
+        p = z * (_PS0 + z * (_PS1 + z * (_PS2 + z * (_PS3 + z * (_PS4 + z * _PS5)))))
+        q = 1.0 + z * (_QS1 + z * (_QS2 + z * (_QS3 + z * _QS4)))
+        r = p / q
+        return _PIO2_HI - (x - (_PIO2_LO - x * r))
+    if hx < 0:  # x < -0.5
+        z = (1.0 + x) * 0.5
+        p = z * (_PS0 + z * (_PS1 + z * (_PS2 + z * (_PS3 + z * (_PS4 + z * _PS5)))))
+        q = 1.0 + z * (_QS1 + z * (_QS2 + z * (_QS3 + z * _QS4)))
+        s = math.sqrt(z)
+        r = p / q
+        w = r * s - _PIO2_LO
+        return _PI - 2.0 * (s + w)
+    # x > 0.5
+    z = (1.0 - x) * 0.5
+    s = math.sqrt(z)
+    df = _from_words(_high_word(s), 0)
+    c = (z - df * df) / (s + df)
+    p = z * (_PS0 + z * (_PS1 + z * (_PS2 + z * (_PS3 + z * (_PS4 + z * _PS5)))))
+    q = 1.0 + z * (_QS1 + z * (_QS2 + z * (_QS3 + z * _QS4)))
+    r = p / q
+    w = r * s + c
+    return 2.0 * (df + w)
+
+
+@register_jitable
+def cross(v, u):
+    return v[0] * u[1] - v[1] * u[0]
+
+
+@register_jitable
+def ang_a(alpha, beta):
+    """Angle between two directions, acos(cos(alpha - beta)), in [0, pi]."""
+    return acos(cos(alpha - beta))
+
+
+@register_jitable
+def ang_v(v, u):
+    """Angle between two vectors, with Java semantics: NaN for a zero vector (0/0)."""
+    den = v[2] * u[2]
+    if den == 0.0:
+        return NAN
+    return acos((v[0] * u[0] + v[1] * u[1]) / den)
+
+
+@register_jitable
+def centre(s):
+    """Surface vector -> vector to the robot's centre (lengthened by R)."""
+    return setr(s, s[2] + R)
+
+
+@register_jitable
+def is_behind(west, a, b):
+    return a < b if west else b < a
+
+
+# ---------------------------------------------------------------------------------------
+# Obstacles: angles (left, right) in (-pi, pi], kept in a pool; the list holds pool ids.
+# ---------------------------------------------------------------------------------------
+
+
+@register_jitable
+def obscures(left, right, a):
+    """Is the direction a strictly inside the CCW arc from right to left?"""
+    if left * right < 0.0:
+        if left > 0.0:
+            return left > a and a > right
+        return left > a or a > right
+    if left > right:
+        return left > a and a > right
+    return left > a or a > right
+
+
+@register_jitable
+def make_obstacle(g, p):
+    """(left, right) of the obstacle at centre vector p for target g (``new Obstacle``)."""
+    cp = cross(g, p)
+    d = OBSTACLE_D
+    near = p[2] <= d
+    t = g[3]
+    if cp >= 0.0:
+        t = p[3] - WIDE if near else t - PI / 2.0
+    else:
+        t = p[3] + WIDE if near else t + PI / 2.0
+    s, c = sincos(t)
+    v1 = vec(d * c, d * s)
+    if not near:
+        v1 = vadd(v1, p)
+    if near:
+        t = p[3] + WIDE if cp >= 0.0 else p[3] - WIDE
+    else:
+        t = g[3] + PI
+    s, c = sincos(t)
+    v2 = vec(d * c, d * s)
+    if not near:
+        v2 = vadd(v2, p)
+    if cp >= 0.0:
+        return v2[3], v1[3]
+    return v1[3], v2[3]
+
+
+@register_jitable
+def compare(lefts, rights, o, q):
+    """``o.compare(q)``: 0 if they overlap, +1 if o lies right of q, -1 if left."""
+    lo = lefts[o]
+    ro = rights[o]
+    lq = lefts[q]
+    rq = rights[q]
+    if (obscures(lo, ro, lq) or obscures(lo, ro, rq) or obscures(lq, rq, lo)
+            or obscures(lq, rq, ro)):
+        return 0
+    return 1 if ang_a(lo, rq) < ang_a(ro, lq) else -1
+
+
+@register_jitable
+def merge(lefts, rights, tmp, o):
+    """``tmp.merge(o)``: take o's bound for each of tmp's bounds that o obscures."""
+    if obscures(lefts[o], rights[o], lefts[tmp]):
+        lefts[tmp] = lefts[o]
+    if obscures(lefts[o], rights[o], rights[tmp]):
+        rights[tmp] = rights[o]
+
+
+@register_jitable
+def list_insert(lst, n, at, item):
+    """Insert item at index ``at`` of lst[:n]; returns the new length (unchanged if full)."""
+    if n >= lst.shape[0]:
+        return n
+    for j in range(n, at, -1):
+        lst[j] = lst[j - 1]
+    lst[at] = item
+    return n + 1
+
+
+@register_jitable
+def list_add(lefts, rights, lst, n, o):
+    """``ObstacleList.add(o)``, literally (duplicates and identity removal included).
+
+    lst[:n] holds pool ids; returns the new length.
+    """
+    if n == 0:
+        if lst.shape[0] > 0:
+            lst[0] = o
+            return 1
+        return 0
+    i = n - 1
+    while i >= 0:
+        tmp = lst[i]
+        c = compare(lefts, rights, o, tmp)
+        if c < 0:
+            n = list_insert(lst, n, i + 1, tmp)  # BUG: a second reference to tmp
+            if i == 0:
+                lst[0] = o
+        elif c > 0:
+            n = list_insert(lst, n, i + 1, o)
+            break
+        else:
+            merge(lefts, rights, tmp, o)
+            if i > 0:
+                # Vector.removeElement(tmp): the first element that IS tmp
+                for j in range(n):
+                    if lst[j] == tmp:
+                        for m in range(j, n - 1):
+                            lst[m] = lst[m + 1]
+                        n -= 1
+                        break
+                o = tmp
+        i -= 1
+    return n
+
+
+@register_jitable
+def free_direction(goal, rng, mates, n_m, opps, n_o, fmem, imem):
+    """``getFreeDirection(goal, range)``: an angle in (-pi, pi] (or goal's bearing)."""
+    pool = fmem.shape[0] // 2
+    lefts = fmem[:pool]
+    rights = fmem[pool : 2 * pool]
+    n_pool = 0
+    n = 0
+    for kk in range(2):
+        cnt = n_o if kk == 0 else n_m
+        for i in range(cnt):
+            if kk == 0:
+                s = (opps[i, 0], opps[i, 1], opps[i, 2], opps[i, 3])
+            else:
+                s = (mates[i, 0], mates[i, 1], mates[i, 2], mates[i, 3])
+            p = centre(s)
+            diff = vsub(goal, p)
+            near = p[2] < NEAR
+            if (near or (p[2] < rng and p[2] < goal[2] + R and diff[2] < goal[2])) and (
+                    n_pool < pool):
+                    lf, rt = make_obstacle(goal, p)
+                    lefts[n_pool] = lf
+                    rights[n_pool] = rt
+                    n = list_add(lefts, rights, imem, n, n_pool)
+                    n_pool += 1
+    d = goal[3]
+    if n > 0:
+        first = imem[0]
+        lf = lefts[first]
+        rt = rights[first]
+        # BUG: the original loops over the list but always looks at element 0
+        if obscures(lf, rights[imem[n - 1]], d) and obscures(lf, rt, d):
+            d = lf if ang_a(d, lf) < ang_a(rt, d) else rt
+    return d
+
+
+@register_jitable
+def kick_position(b, target):
+    """``getKickPosition``: ego spot R/sqrt2 beyond the ball from target, turned to be
+    perpendicular to my line of sight when it lies on the far side of the ball."""
+    v = vsub(target, b)
+    alpha = v[3] + PI
+    s, c = sincos(alpha)
+    v = vec(KICK_OFFSET * c, KICK_OFFSET * s)
+    alpha = ang_v(b, v)
+    if alpha < PI / 2.0:
+        if cross(b, v) > 0.0:
+            v = sett(v, v[3] + (PI / 2.0 - alpha))
+        else:
+            v = sett(v, v[3] - (PI / 2.0 - alpha))
+    return vadd(v, b)
+
+
+@register_jitable
+def is_closest_to_ball(b, mates, n_m, west):
+    for i in range(n_m):
+        c = centre((mates[i, 0], mates[i, 1], mates[i, 2], mates[i, 3]))
+        diff = vsub(b, c)
+        if is_behind(west, c[0], b[0]) and is_behind(west, b[0], 0.0) and diff[2] < RANGE:
+            return False
+        if b[2] >= RANGE and diff[2] + MARGIN < b[2]:
+            return False
+    return True
+
+
+@register_jitable
+def _spot_filled(mates, n_m, spot):
+    for i in range(n_m):
+        c = centre((mates[i, 0], mates[i, 1], mates[i, 2], mates[i, 3]))
+        if vsub(c, spot)[2] < MARGIN:
+            return True
+    return False
+
+
+@register_jitable
+def side_constants(west):
+    """(forward angle, goalie x, offensive spot 1 (x, y), offensive spot 2 (x, y))."""
+    if west:
+        return (0.0, -FIELD_LENGTH / 2 + R, 4.0 * FIELD_LENGTH / 10.0, GOAL_WIDTH / 2.0 + R,
+                4.0 * FIELD_LENGTH / 10.0, -GOAL_WIDTH / 2.0 - R)
+    return (PI, FIELD_LENGTH / 2 - R, -4.0 * FIELD_LENGTH / 10.0, GOAL_WIDTH / 2.0 + R,
+            -4.0 * FIELD_LENGTH / 10.0, -GOAL_WIDTH / 2.0 - R)
+
+
+@register_jitable
+def force(px, py, b, mates, n_m, west):
+    """``getForce``: the support robot's force vector (global axes); zero = hold position."""
+    _, goalie_x, o1x, o1y, o2x, o2y = side_constants(west)
+    pos = vec(px, py)
+    f = vec(0.0, 0.0)
+    for i in range(n_m):
+        p = centre((mates[i, 0], mates[i, 1], mates[i, 2], mates[i, 3]))
+        p = sett(p, p[3] + PI)
+        p = setr(p, TEAMMATE_G / (p[2] * p[2]))
+        f = vadd(f, p)
+    r1 = FIELD_WIDTH / 2 - py
+    r2 = FIELD_WIDTH / 2 + py
+    f = vadd(f, vec(0.0, WALL_G / (r2 * r2) - WALL_G / (r1 * r1)))
+    r1 = FIELD_LENGTH / 2 - px
+    r2 = FIELD_LENGTH / 2 + px
+    f = vadd(f, vec(WALL_G / (r2 * r2) - WALL_G / (r1 * r1), 0.0))
+    gp = vsub(vec(goalie_x, 0.0), pos)
+    w = vsub(b, gp)
+    if is_behind(west, w[0], 0.0):
+        kk = -1.0 if w[1] < 0.0 else 1.0
+    else:
+        kk = sin(w[3])
+    gp = vsub(vec(goalie_x, kk * GOAL_WIDTH / 2), pos)
+    if gp[2] < MARGIN:
+        return vec(0.0, 0.0)
+    if not _spot_filled(mates, n_m, gp):
+        f = vadd(f, setr(gp, GOALIE_G / (gp[2] * gp[2])))
+    for j in range(2):
+        rp = vsub(vec(o1x, o1y) if j == 0 else vec(o2x, o2y), pos)
+        if rp[2] < MARGIN:
+            return vec(0.0, 0.0)
+        if not _spot_filled(mates, n_m, rp):
+            f = vadd(f, setr(rp, GOALIE_G / (rp[2] * rp[2])))
+        else:
+            f = vadd(f, vec(0.0, 0.0))
+    return f
+
+
+@njit(cache=True)
+def decide_one(st, ph, k, west, mates, opps, fmem, imem):
+    """(heading, speed, kick) of robot k."""
+    b = ego_ball(st, k)
+    n_m, n_o = sense_robots(st, ph, k, mates, opps)
+    if not is_closest_to_ball(b, mates, n_m, west):  # support
+        px, py = position(st, k)
+        f = force(px, py, b, mates, n_m, west)
+        if f[2] < FORCE_LIMIT:
+            return b[3], 0.0, False
+        return free_direction(f, RANGE, mates, n_m, opps, n_o, fmem, imem), 0.5, False
+    forward = side_constants(west)[0]
+    g = ego_their_goal(st, ph, k)
+    fg = sett(g, free_direction(g, g[2], mates, n_m, opps, n_o, fmem, imem))
+    aim = g if ang_a(fg[3], forward) > PI / 6.0 else fg
+    kp = kick_position(b, aim)
+    if not can_kick(st, ph, k):
+        return free_direction(kp, RANGE, mates, n_m, opps, n_o, fmem, imem), 1.0, False
+    if ang_a(fg[3], b[3]) > PI / 12:
+        return -fg[3], 1.0, False  # BUG: the negated angle; no kick
+    return kick_position(b, fg)[3], 1.0, True  # the kick flag is ignored: always kick
+
+
+@njit(cache=True)
+def decide(st, ph, side, fmem, imem, aux, mates, opps):
+    first, stop = team_range(ph, side)
+    west = side == 0
+    for k in range(first, stop):
+        h, s, kick = decide_one(st, ph, k, west, mates, opps, fmem, imem)
+        st.commands[k, C_HEADING] = h
+        st.commands[k, C_SPEED] = s
+        st.commands[k, C_KICK] = 1.0 if kick else 0.0
+
+
+def make_memory(cfg, side: int, seed: int):
+    """Scratch for freeDirection: fmem = obstacle pool (lefts, rights), imem = the list."""
+    return np.zeros(2 * POOL), np.zeros(LIST_CAP, np.int64)
