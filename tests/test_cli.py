@@ -121,3 +121,39 @@ def test_teams_lists_the_registry(capsys):
     out = capsys.readouterr().out
     for name in ("empty", "null", "gotoball"):
         assert name in out
+
+
+def test_replay_decisions_and_closed_loop_json(capsys):
+    path = str(log_path("g_GoToBall_BasicTeam"))
+    assert main(["replay-teambots", path, "--seed", "2", "--teams", "GoToBall", "BasicTeam",
+                 "--decisions", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["decisions_compared"] == 12001 * 10
+    assert data["decision_mismatches"] == {"heading": 0, "speed": 0, "kick": 0}
+    assert main(["replay-teambots", path, "--seed", "2", "--teams", "gotoball", "basic",
+                 "--closed-loop", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["first_divergent_tick"] is None
+    assert data["final_score"] == data["logged_final_score"] == [11, 9]
+
+
+def test_decisions_need_teams():
+    out = cli("replay-teambots", "x.log", "--seed", "1", "--decisions")
+    assert out.returncode == 2 and "need --teams" in out.stderr
+
+
+def test_tournament_table_csv_and_json(tmp_path, capsys):
+    csv_path = tmp_path / "r.csv"
+    assert main(["tournament", "gotoball", "null", "brian", "--games", "2", "--length", "30",
+                 "--workers", "2", "--out", str(csv_path), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    pairs = {(r["team_a"], r["team_b"]) for r in data["results"]}
+    assert len(pairs) == 6 and ("null", "gotoball") in pairs and ("gotoball", "null") in pairs
+    for r in data["results"]:
+        assert r["games"] == 2 == r["a_wins"] + r["draws"] + r["b_wins"]
+    rows = csv_path.read_text().strip().splitlines()
+    assert rows[0] == "west,east,seed,west_goals,east_goals" and len(rows) == 1 + 12
+    # the same games again, sequentially: identical results
+    assert main(["tournament", "gotoball", "null", "brian", "--games", "2", "--length", "30",
+                 "--workers", "1", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["results"] == data["results"]

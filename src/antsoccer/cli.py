@@ -20,6 +20,7 @@ COMMANDS = (
     "replay_teambots",
     "bench",
     "teams",
+    "tournament",
 )
 
 
@@ -54,6 +55,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"antsoccer {args.command}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # output piped into `head` and the like
+        sys.stderr.close()
+        return 0
 
 
 if __name__ == "__main__":

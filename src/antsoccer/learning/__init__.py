@@ -1,0 +1,1 @@
+"""The paper's learner, usable without the simulator (numpy and numba only)."""
