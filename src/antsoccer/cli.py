@@ -21,6 +21,14 @@ COMMANDS = (
     "bench",
     "teams",
     "tournament",
+    "reproduce",
+    "export",
+    "sweep",
+    "train",
+    "table",
+    "watch",
+    "view",
+    "tune",
 )
 
 

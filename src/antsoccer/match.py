@@ -18,6 +18,8 @@ from antsoccer.sim.physics import init_world, physics_step
 from antsoccer.sim.state import (
     BX,
     BY,
+    C_HEADING,
+    C_SPEED,
     HT,
     I_EAST_SCORE,
     I_GOAL,
@@ -55,6 +57,14 @@ def record_frame(st, ph, t, rec_robots, rec_ball, rec_score, rec_aux, aux):
 
 
 @njit(cache=True)
+def record_commands(st, ph, t, rec_cmd):
+    """The commanded heading (rad) and speed of every robot at tick t (after the decisions)."""
+    for k in range(ph.n_west + ph.n_east):
+        rec_cmd[t, k, 0] = st.commands[k, C_HEADING]
+        rec_cmd[t, k, 1] = st.commands[k, C_SPEED]
+
+
+@njit(cache=True)
 def note_goal(st, goals, n_goals):
     """Append (tick, scorer: 0 West / 1 East) to goals after a goal tick; returns the count."""
     if st.ints[I_GOAL] != 0 and n_goals < goals.shape[0]:
@@ -66,7 +76,7 @@ def note_goal(st, goals, n_goals):
 
 @njit(cache=True, _nrt=False)  # no reference counting: the whole loop allocates nothing
 def run_game(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps, goals,
-             rec_robots, rec_ball, rec_score, rec_aux):
+             rec_robots, rec_ball, rec_score, rec_aux, rec_cmd):
     """Play all remaining ticks of a game between two built-in teams. Returns the goal count."""
     n_goals = 0
     record = rec_robots.shape[0] > 0
@@ -74,6 +84,8 @@ def run_game(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps, goals,
         if record:
             record_frame(st, ph, st.ints[I_TICK], rec_robots, rec_ball, rec_score, rec_aux, aux)
         decide_both(st, ph, wid, eid, wf, wi, ef, ei, aux, mates, opps)
+        if record:
+            record_commands(st, ph, st.ints[I_TICK], rec_cmd)
         physics_step(st, ph, spots)
         n_goals = note_goal(st, goals, n_goals)
     return n_goals
@@ -196,11 +208,13 @@ class Game:
         rec_ball = np.zeros((T, 2), np.float32)
         rec_score = np.zeros((T, 2), np.int16)
         rec_aux = np.zeros((T, n, 2), np.int16)
+        rec_cmd = np.zeros((T, n, 2), np.float32)
         (wf, wi), (ef, ei) = self.mems
         if self.compiled:
             self.n_goals = run_game(st, ph, self.spots, self._team_id(0), self._team_id(1),
                                     wf, wi, ef, ei, self.aux, self.mates, self.opps,
-                                    self.goals, rec_robots, rec_ball, rec_score, rec_aux)
+                                    self.goals, rec_robots, rec_ball, rec_score, rec_aux,
+                                    rec_cmd)
         else:
             while st.ints[I_TICK] < ph.n_ticks:
                 if record:
@@ -212,17 +226,19 @@ class Game:
                     else:
                         decide_team(self._team_id(side), st, ph, side, f, i, self.aux,
                                     self.mates, self.opps)
+                if record:
+                    record_commands(st, ph, st.ints[I_TICK], rec_cmd)
                 physics_step(st, ph, self.spots)
                 self.n_goals = note_goal(st, self.goals, self.n_goals)
         goals = [(int(t), "west" if s == 0 else "east") for t, s in self.goals[: self.n_goals]]
         result = GameResult(self.seed, self.names[0], self.names[1],
                             int(st.ints[I_WEST_SCORE]), int(st.ints[I_EAST_SCORE]), goals)
         if record:
-            from antsoccer.recording import Recording
+            from antsoccer.recording import Recording, game_team_info
 
             result.recording = Recording.from_arrays(
                 self.cfg, self.names, self.seed, rec_robots, rec_ball, rec_score, rec_aux,
-                goals, self.players)
+                goals, self.players, commands=rec_cmd, team_info=game_team_info(self))
         return result
 
 

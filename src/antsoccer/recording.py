@@ -17,6 +17,33 @@ name          dtype, shape        meaning
                                   action and state, MarketTeam's role); 0 when unused
 ============  ==================  ==========================================================
 
+Optional arrays (version 1 files may or may not hold them; readers must not require them):
+
+============  ==================  ==========================================================
+``commands``  float32[T, N, 2]    each robot's commanded heading (rad, field frame) and speed
+                                  (0..1) of tick t: the force-field vector it follows (aux[t]
+                                  is recorded before tick t's decisions, so it holds the
+                                  labels of tick t-1's; commands[t] are tick t's)
+``table``     float32[T, S, 5]    the learning team's action probabilities after tick t's
+                                  decisions (S states, row = state index; the side is
+                                  ``meta["table_side"]``)
+============  ==================  ==========================================================
+
+Optional ``meta`` keys: ``team_info`` [west, east], each null or an object describing what
+that team writes in ``aux`` (``kind`` plus kind-specific keys), e.g.
+``{"kind": "braitenberg", "grid": [3, 3], "actions": ["attack", ...]}`` (aux[k, 0] the
+action id, aux[k, 1] the state index ballCell * 9 + closest * 3 + dominance, in the team's
+own frame) or ``{"kind": "market", "roles": ["goalie", ...]}`` (aux[k, 0] the role id);
+``table_side`` (0 West, 1 East) when ``table`` is present.  A team provides its
+``team_info`` (see :func:`team_info_of`) by a ``team_info(cfg, side, memory)`` function or
+a ``TEAM_INFO`` dict in its module ``antsoccer.teams.<name>``, by
+:func:`register_team_info`, or by a ``team_info`` attribute on a Python
+:class:`~antsoccer.teams.base.Team`; :meth:`Recording.set_team_info`,
+:meth:`Recording.add_commands` and :meth:`Recording.add_table` add them to a recording.
+
+Compatibility: adding optional arrays or meta keys keeps ``version`` 1 (older readers ignore
+them); a change of the layout of the required arrays would make it version 2.
+
 Files are written atomically (a temporary file in the same folder, then ``os.replace``),
 so an interrupted run never leaves a half-written file that reads as valid.
 """
@@ -26,7 +53,7 @@ from __future__ import annotations
 import json
 import os
 import tempfile
-import zipfile
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -37,6 +64,8 @@ from antsoccer.errors import FileFormatError
 
 FORMAT = "antsoccer-recording"
 VERSION = 1
+#: optional arrays (name -> dtype); their shapes are checked by the loader
+OPTIONAL_ARRAYS = {"commands": np.float32, "table": np.float32}
 
 
 @dataclass
@@ -46,6 +75,8 @@ class Recording:
     ball: np.ndarray
     score: np.ndarray
     aux: np.ndarray = field(default=None)
+    commands: np.ndarray | None = None  #: optional float32[T, N, 2] heading, speed
+    table: np.ndarray | None = None  #: optional float32[T, S, 5] learner's probabilities
 
     @property
     def n_ticks(self) -> int:
@@ -59,9 +90,51 @@ class Recording:
     def dt(self) -> float:
         return float(self.meta["config"]["rules"]["dt"])
 
+    @property
+    def n_robots(self) -> int:
+        return int(self.robots.shape[1])
+
+    @property
+    def team_info(self) -> list:
+        """[west, east]: each None or the side's team_info dict."""
+        info = self.meta.get("team_info")
+        if not isinstance(info, list) or len(info) != 2:
+            return [None, None]
+        return [i if isinstance(i, dict) else None for i in info]
+
+    def set_team_info(self, side: int, info: dict | None) -> Recording:
+        """Describe what side 0 (West) / 1 (East) writes in aux (a JSON-able dict)."""
+        if side not in (0, 1):
+            raise ValueError(f"side must be 0 (West) or 1 (East), got {side!r}")
+        infos = self.team_info
+        infos[side] = None if info is None else json.loads(json.dumps(info))
+        self.meta["team_info"] = infos
+        return self
+
+    def add_commands(self, commands) -> Recording:
+        """Attach the commanded heading (rad) and speed of every robot and tick."""
+        commands = np.asarray(commands, dtype=np.float32)
+        if commands.shape != (self.n_ticks, self.n_robots, 2):
+            raise ValueError(f"commands must be [T={self.n_ticks}, N={self.n_robots}, 2], "
+                             f"got {list(commands.shape)}")
+        self.commands = commands
+        return self
+
+    def add_table(self, table, side: int) -> Recording:
+        """Attach the learner's action probabilities per tick, float32[T, S, 5]."""
+        table = np.asarray(table, dtype=np.float32)
+        if table.ndim != 3 or table.shape[0] != self.n_ticks or table.shape[2] != 5:
+            raise ValueError(f"table must be [T={self.n_ticks}, S, 5], got {list(table.shape)}")
+        if side not in (0, 1):
+            raise ValueError(f"side must be 0 (West) or 1 (East), got {side!r}")
+        self.table = table
+        self.meta["table_side"] = int(side)
+        return self
+
     @classmethod
     def from_arrays(cls, cfg, names, seed, robots, ball, score, aux, goals, players,
-                    aux_labels=("label0", "label1")) -> Recording:
+                    aux_labels=("label0", "label1"), commands=None,
+                    team_info=None) -> Recording:
         meta = {
             "format": FORMAT,
             "version": VERSION,
@@ -73,7 +146,13 @@ class Recording:
             "aux_labels": list(aux_labels),
             "package_version": __version__,
         }
-        return cls(meta, robots, ball, score, aux)
+        rec = cls(meta, robots, ball, score, aux)
+        if commands is not None:
+            rec.add_commands(commands)
+        for side, info in enumerate(team_info or ()):
+            if info is not None:
+                rec.set_team_info(side, info)
+        return rec
 
     def save(self, path: str | Path) -> Path:
         path = Path(path)
@@ -82,8 +161,10 @@ class Recording:
         fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
         try:
             with os.fdopen(fd, "wb") as fh:
+                optional = {k: getattr(self, k) for k in OPTIONAL_ARRAYS
+                            if getattr(self, k) is not None}
                 np.savez_compressed(fh, meta=meta, robots=self.robots, ball=self.ball,
-                                    score=self.score, aux=self.aux)
+                                    score=self.score, aux=self.aux, **optional)
             os.replace(tmp, path)
         except BaseException:
             if os.path.exists(tmp):
@@ -99,9 +180,10 @@ class Recording:
         try:
             with np.load(path, allow_pickle=False) as z:
                 arrays = {k: z[k] for k in z.files}
-        except (OSError, ValueError, zipfile.BadZipFile, EOFError) as exc:
+        except Exception as exc:  # zip, zlib, npy header, pickle refusal: all "unreadable"
             raise FileFormatError(
-                f"{str(path)!r} is not an antsoccer recording (unreadable: {exc})") from None
+                f"{str(path)!r} is not an antsoccer recording (unreadable: "
+                f"{type(exc).__name__}: {exc})".replace("\n", " ")) from None
         missing = {"meta", "robots", "ball", "score", "aux"} - set(arrays)
         if missing:
             raise FileFormatError(f"{str(path)!r} is not an antsoccer recording "
@@ -122,4 +204,111 @@ class Recording:
         if (rec.robots.shape != (T, n, 3) or rec.ball.shape != (T, 2)
                 or rec.score.shape != (T, 2) or rec.aux.shape != (T, n, 2) or T < 1):
             raise FileFormatError(f"{str(path)!r}: recording arrays have inconsistent shapes")
+        _check_meta(path, meta)
+        if "commands" in arrays:
+            if arrays["commands"].shape != (T, n, 2):
+                raise FileFormatError(f"{str(path)!r}: optional array 'commands' has shape "
+                                      f"{list(arrays['commands'].shape)}, expected {[T, n, 2]}")
+            rec.commands = arrays["commands"]
+        if "table" in arrays:
+            tb = arrays["table"]
+            if tb.ndim != 3 or tb.shape[0] != T or tb.shape[2] != 5 or tb.shape[1] < 1:
+                raise FileFormatError(f"{str(path)!r}: optional array 'table' has shape "
+                                      f"{list(tb.shape)}, expected [{T}, S, 5]")
+            if meta.get("table_side") not in (0, 1):
+                raise FileFormatError(f"{str(path)!r}: 'table' present without a valid "
+                                      "meta 'table_side' (0 or 1)")
+            rec.table = tb
         return rec
+
+
+def _check_meta(path, meta: dict) -> None:
+    """The meta keys every reader relies on (a foreign or hand-made file may lack them)."""
+    try:
+        cfg = meta["config"]
+        for key in ("half_length", "half_width", "goal_half_width", "corner_offset_x",
+                    "corner_offset_y", "corner_radius"):
+            float(cfg["field"][key])
+        float(cfg["robot"]["radius"])
+        if not float(cfg["rules"]["dt"]) > 0:
+            raise ValueError("dt")
+        teams = meta["teams"]
+        if not (isinstance(teams, list) and len(teams) == 2):
+            raise ValueError("teams")
+    except (KeyError, TypeError, ValueError) as exc:
+        raise FileFormatError(f"{str(path)!r}: corrupt recording metadata "
+                              f"(bad or missing {exc})") from None
+
+
+# -- team_info providers ---------------------------------------------------------------
+
+#: team name -> fn(cfg, side, memory) -> dict | None (memory: the team's (fmem, imem))
+_TEAM_INFO: dict[str, Callable] = {}
+
+
+def register_team_info(name: str, fn: Callable) -> None:
+    """Let a team describe its aux labels in recordings: ``fn(cfg, side, memory) -> dict``."""
+    _TEAM_INFO[name.lower()] = fn
+
+
+def _module_info(name: str, cfg, side, memory):
+    """A team module's own description: ``team_info(cfg, side, memory)`` or ``TEAM_INFO``
+    in ``antsoccer.teams.<name>`` (e.g. MarketTeam's ``TEAM_INFO``)."""
+    import importlib
+    import re
+
+    if not re.fullmatch(r"[a-z][a-z0-9_]*", name):
+        return None
+    try:
+        mod = importlib.import_module(f"antsoccer.teams.{name}")
+    except ImportError:
+        return None
+    fn = getattr(mod, "team_info", None)
+    if callable(fn):
+        return fn(cfg, side, memory)
+    info = getattr(mod, "TEAM_INFO", None)
+    return dict(info) if isinstance(info, dict) else None
+
+
+def _braitenberg_info(cfg, side, memory):
+    """The learning team: its module's TEAM_INFO (if any), with the grid of its memory."""
+    from antsoccer.teams import braitenberg as B
+
+    info = _module_info("braitenberg", cfg, side, memory) or {}
+    info.setdefault("kind", "braitenberg")
+    info.setdefault("actions", list(BRAITENBERG_ACTIONS))
+    rows, cols = info.get("grid", (3, 3))
+    if memory is not None:
+        imem = memory[1]
+        if len(imem) > max(B.IM_ROWS, B.IM_COLS) and imem[B.IM_ROWS] > 0:
+            rows, cols = int(imem[B.IM_ROWS]), int(imem[B.IM_COLS])
+    info["grid"] = [int(rows), int(cols)]
+    return info
+
+
+BRAITENBERG_ACTIONS = ("attack", "support", "defend", "pass_closest", "pass_forward", "goalie")
+MARKET_ROLES = ("goalie", "attacker", "defender", "support")
+register_team_info("braitenberg", _braitenberg_info)
+
+
+def team_info_of(name: str, cfg=None, side: int = 0, memory=None, team=None) -> dict | None:
+    """The team_info of one side: a Python team's ``team_info`` attribute (a dict or a
+    callable ``(cfg, side) -> dict``), else the provider registered for its name, else its
+    module's ``team_info(cfg, side, memory)`` or ``TEAM_INFO``, else None.  Never raises:
+    a failing provider gives None (the recording is worth more than its labels)."""
+    try:
+        attr = getattr(team, "team_info", None) if team is not None else None
+        if attr is not None:
+            return attr(cfg, side) if callable(attr) else dict(attr)
+        fn = _TEAM_INFO.get(str(name).lower())
+        if fn is not None:
+            return fn(cfg, side, memory)
+        return _module_info(str(name).lower(), cfg, side, memory)
+    except Exception:
+        return None
+
+
+def game_team_info(game) -> list:
+    """[west, east] team_info of a :class:`~antsoccer.match.Game` (for its recording)."""
+    return [team_info_of(game.names[s], game.cfg, s, game.mems[s], game.objs[s])
+            for s in (0, 1)]

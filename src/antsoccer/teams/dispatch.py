@@ -9,10 +9,12 @@ for recordings (e.g. action or role), ``mates``/``opps`` float64[N, 4] scratch b
 
 from numba import njit
 
-from antsoccer.teams import aik, basic, brian, gotoball, null, schema_demo
+from antsoccer.teams import aik, basic, braitenberg, brian, gotoball, market, null, schema_demo
 
 EMPTY, NULL, GOTOBALL = 0, 1, 2
 BASIC, SCHEMA, BRIAN, AIK = 3, 4, 5, 6
+MARKET = 7
+BRAITENBERG = 8
 
 
 @njit(cache=True)
@@ -29,6 +31,10 @@ def decide_team(tid, st, ph, side, fmem, imem, aux, mates, opps):
         brian.decide(st, ph, side, fmem, imem, aux, mates, opps)
     elif tid == AIK:
         aik.decide(st, ph, side, fmem, imem, aux, mates, opps)
+    elif tid == BRAITENBERG:
+        braitenberg.decide(st, ph, side, fmem, imem, aux, mates, opps)
+    elif tid == MARKET:
+        market.decide(st, ph, side, fmem, imem, aux, mates, opps)
 
 
 @njit(cache=True)

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from antsoccer.errors import UnknownTeamError
-from antsoccer.teams import aik, dispatch
+from antsoccer.teams import aik, braitenberg, dispatch, market
 
 
 def no_memory(cfg, side: int, seed: int):
@@ -85,3 +85,9 @@ register(TeamSpec("brian", "BrianTeam: homogeneous dribblers that shoot from nea
                   dispatch.BRIAN, aliases=("brianteam",)))
 register(TeamSpec("aik", "AIKHomoG: attackers with free-direction aiming, force-field supporters",
                   dispatch.AIK, aliases=("aikhomog",), make_memory=aik.make_memory))
+register(TeamSpec("braitenberg", "the paper's learning team: force-field actions chosen by "
+                  "Q(lambda) (fresh uniform table unless trained)", dispatch.BRAITENBERG,
+                  aliases=("braitenbergteam", "learner"), make_memory=braitenberg.make_memory))
+register(TeamSpec("market", "MarketTeam: market-driven roles (attacker, defender, two "
+                  "supporters, goalie) on GA-tuned force fields", dispatch.MARKET,
+                  aliases=("marketteam",), make_memory=market.make_memory))

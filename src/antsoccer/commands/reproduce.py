@@ -1,0 +1,89 @@
+"""``antsoccer reproduce``: the paper's curriculum, Figure 5 and the report."""
+
+from __future__ import annotations
+
+import shlex
+import sys
+
+from antsoccer.commands.common import positive_float, positive_int, progress
+from antsoccer.experiments.curriculum import PAPER_STAGES
+from antsoccer.parallel import default_workers
+from antsoccer.teams.registry import get_team
+
+NAME = "reproduce"
+HELP = ("the paper's experiment: empty field -> NullTeam -> BrianTeam -> MarketTeam, one "
+        "experience table carried through, N seeds in parallel; Figure 5 and a report")
+
+
+def add_arguments(p) -> None:
+    p.add_argument("--quick", action="store_true",
+                   help="a smaller run (4 seeds x 100 games per stage) with every output")
+    p.add_argument("--seeds", type=positive_int, default=None,
+                   help="independent seeds (default 8; 4 with --quick)")
+    p.add_argument("--games", type=positive_int, default=None, metavar="N",
+                   help="games per stage (default 300, the paper's; 100 with --quick)")
+    p.add_argument("--length", type=positive_float, default=120.0, metavar="SECONDS",
+                   help="game length (default 120, the paper's)")
+    p.add_argument("--opponents", default=",".join(o for o, _ in PAPER_STAGES),
+                   help="the curriculum's stages, comma separated (default: the paper's)")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="change a learner parameter (K, GD, HS, I, D, alpha, ...); repeatable")
+    p.add_argument("--workers", type=positive_int, default=None,
+                   help="parallel processes (default: all cores)")
+    p.add_argument("--executor", choices=("local", "ray"), default="local",
+                   help="local process pool (default) or a Ray cluster")
+    p.add_argument("--address", default=None, help="Ray cluster address (with --executor ray)")
+    p.add_argument("--out", default=None, metavar="DIR",
+                   help="run directory (default runs/paper or runs/quick)")
+
+
+def config_from(args):
+    from antsoccer.experiments.reproduce import ReproduceConfig
+    from antsoccer.learning.config import LearnerConfig
+
+    opponents = tuple(get_team(o.strip()).name for o in args.opponents.split(",") if o.strip())
+    LearnerConfig().with_params(args.param)  # validate now: a clear error before any work
+    base = ReproduceConfig.quick() if args.quick else ReproduceConfig()
+    return ReproduceConfig(seeds=args.seeds or base.seeds,
+                           games_per_stage=args.games or base.games_per_stage,
+                           length_s=args.length, learner=tuple(args.param),
+                           opponents=opponents or base.opponents)
+
+
+def run(args) -> int:
+    from antsoccer.experiments import reproduce
+
+    cfg = config_from(args)
+    out = args.out or ("runs/quick" if args.quick else "runs/paper")
+    total = sum(spec.total_games for _, _, spec in cfg.units())
+    command = "antsoccer " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+    with progress() as bar:
+        task = bar.add_task(f"reproduce -> {out}", total=total)
+        done_units = set()
+
+        def on_progress(combo, seed, rows):
+            last = rows[-1]
+            bar.advance(task, len(rows))
+            bar.update(task, description=f"{combo} seed {seed}: {last['opponent']} game "
+                                         f"{last['game'] + 1}")
+            done_units.add((combo, seed))
+
+        from antsoccer.experiments.store import ResultsStore
+
+        # count the games already stored (a resumed run)
+        try:
+            with ResultsStore(f"{out}/results.sqlite", cfg.to_dict()) as st:
+                bar.advance(task, len(st.games()))
+        except FileNotFoundError:
+            pass
+        summary = reproduce.run(cfg, out, args.workers or default_workers(), args.executor,
+                                args.address, command, on_progress)
+    print(f"wrote {out}/results.sqlite, figure5.png, figure5.svg, formation.png, report.md, "
+          f"summary.json ({summary['wall_time_s']:.1f} s)")
+    for st in summary["stages"]:
+        first = [s["first30_mean_score_rate"] for s in st["seeds"]]
+        last = [s["last30_mean_score_rate"] for s in st["seeds"]]
+        if first:
+            print(f"  {st['opponent']:<10} score-rate first 30 games {sum(first) / len(first):+.2f}"
+                  f"  last 30 games {sum(last) / len(last):+.2f}  ({len(first)} seeds)")
+    return 0

@@ -1,0 +1,1 @@
+"""Package data: MarketTeam's default parameters (market_default.json)."""

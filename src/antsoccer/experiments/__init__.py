@@ -1,0 +1,1 @@
+"""Experiments built on games: the MarketTeam tuner (:mod:`antsoccer.experiments.ga`)."""

@@ -1,0 +1,206 @@
+"""The paper's experiment end to end: curriculum x seeds -> store -> Figure 5 -> report.
+
+Units: ``paper`` (the curriculum, one per seed) and ``fresh/<opponent>`` (a fresh table
+against each later stage's opponent, for the carry-over comparison).  Everything is
+written to the run directory: ``results.sqlite``, ``figure5.png/.svg``, ``formation.png``,
+``report.md`` and ``summary.json``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from antsoccer import __version__
+from antsoccer.experiments import analysis as A
+from antsoccer.experiments.curriculum import PAPER_STAGES, UnitSpec
+from antsoccer.experiments.figures import figure5, formation_figure
+from antsoccer.experiments.runner import make_executor, run_units
+from antsoccer.experiments.store import ResultsStore
+
+PAPER = "paper"
+CARRY_GAMES = 30  # games of the fresh-table baselines (and of the carry-over comparison)
+
+
+@dataclass(frozen=True)
+class ReproduceConfig:
+    seeds: int = 8
+    games_per_stage: int = 300
+    length_s: float = 120.0
+    learner: tuple = ()  #: (NAME=VALUE, ...) changes to the learner's defaults
+    opponents: tuple = tuple(o for o, _ in PAPER_STAGES)
+
+    @classmethod
+    def quick(cls, seeds: int | None = None) -> ReproduceConfig:
+        return cls(seeds=seeds or 4, games_per_stage=100)
+
+    def unit_spec(self) -> UnitSpec:
+        from antsoccer.learning.config import LearnerConfig
+
+        learner = LearnerConfig().with_params(list(self.learner)).to_dict() if self.learner \
+            else {}
+        return UnitSpec(stages=tuple((o, self.games_per_stage) for o in self.opponents),
+                        length_s=self.length_s, learner=learner)
+
+    def units(self) -> list[tuple[str, int, UnitSpec]]:
+        spec = self.unit_spec()
+        units = [(PAPER, s, spec) for s in range(self.seeds)]
+        head = min(CARRY_GAMES, self.games_per_stage)
+        for opp in self.opponents[1:]:
+            fresh = UnitSpec(stages=((opp, head),), length_s=spec.length_s,
+                             learner=spec.learner)
+            units += [(f"fresh/{opp}", s, fresh) for s in range(self.seeds)]
+        return units
+
+    def to_dict(self) -> dict:
+        return {"kind": "reproduce", "seeds": self.seeds,
+                "games_per_stage": self.games_per_stage, "length_s": self.length_s,
+                "learner": list(self.learner), "opponents": list(self.opponents),
+                "unit": self.unit_spec().to_dict()}
+
+
+def run(cfg: ReproduceConfig, out_dir: str | Path, workers: int, executor: str = "local",
+        address: str | None = None, command: str = "", on_progress=None) -> dict:
+    """Run (or resume) the reproduction into out_dir and write every output."""
+    out = Path(out_dir)
+    t0 = time.perf_counter()
+    with ResultsStore(out / "results.sqlite", cfg.to_dict(), command) as store:
+        ex = make_executor(executor, workers, address)
+        run_units(store, cfg.units(), ex, chunk=1, on_progress=on_progress)
+        wall = time.perf_counter() - t0
+        return write_outputs(store, out, cfg, wall, ex.workers, executor)
+
+
+def write_outputs(store: ResultsStore, out: Path, cfg: ReproduceConfig, wall: float,
+                  workers: int, executor: str) -> dict:
+    rows = store.games(PAPER)
+    stages = cfg.unit_spec().stages
+    fresh = {opp: store.games(f"fresh/{opp}") for opp in cfg.opponents[1:]}
+    formations = store.formations(PAPER)
+    figure5(rows, stages, out)
+    formation_figure(formations, stages, out / "formation.png")
+    stats = [A.stage_stats(rows, s) for s in range(len(stages))]
+    units_wall = {f"{c}/{s}": w for c, s, status, w in store.units() if c == PAPER}
+    summary = {
+        "package_version": __version__,
+        "config": cfg.to_dict(),
+        "wall_time_s": wall,
+        "workers": workers,
+        "executor": executor,
+        "unit_wall_s": units_wall,
+        "stages": [],
+    }
+    for s, (opp, games) in enumerate(stages):
+        per_seed = []
+        for (seed, st), g in sorted(A.by_unit_stage(rows).items()):
+            if st != s:
+                continue
+            k = min(30, len(g) // 2) or 1
+            sr = A.column(g, "score_rate")
+            per_seed.append({
+                "seed": seed, "games": len(g),
+                "first30_mean_score_rate": float(sr[:k].mean()),
+                "last30_mean_score_rate": float(sr[-k:].mean()),
+                "goals_for": int(A.column(g, "own_goals").sum()),
+                "goals_against": int(A.column(g, "opp_goals").sum()),
+            })
+        summary["stages"].append({"stage": s, "opponent": opp, "games": games,
+                                  "seeds": per_seed})
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    (out / "report.md").write_text(report_text(cfg, stages, stats, rows, fresh, formations,
+                                               wall, workers, executor))
+    return summary
+
+
+def _claim(ok: bool | None) -> str:
+    return "yes" if ok else ("no" if ok is not None else "n/a")
+
+
+def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, executor) -> str:
+    L = []
+    L.append("# Soccer Without Intelligence: reproduction report\n")
+    L.append(f"antsoccer {__version__}; {cfg.seeds} seeds x {len(stages)} stages x "
+             f"{cfg.games_per_stage} games of {cfg.length_s:g} s; learner changes: "
+             f"{', '.join(cfg.learner) or 'none (paper defaults)'}.\n")
+    L.append(f"Wall time {wall:.1f} s on {workers} {executor} worker(s), "
+             f"{platform.machine()} with {os.cpu_count()} cores, Python "
+             f"{platform.python_version()}.\n")
+    L.append("Intervals are 95% confidence intervals across seeds. Score-rate is the paper's "
+             "Eq. 1.\n")
+    L.append("![Figure 5](figure5.png)\n")
+    L.append("## The paper's claims beside our measurements\n")
+    L.append("| stage | claim | measured | holds? |")
+    L.append("|---|---|---|---|")
+    for s, st in enumerate(stages):
+        if not stats[s]:
+            continue
+        x = stats[s]
+        opp = x["opponent"]
+        slope = x["slope_per_100_games"]
+        L.append(f"| ({'abcd'[s] if s < 4 else s}) {opp} | score-rate trends upwards | slope "
+                 f"{slope.text()} per 100 games | {_claim(slope.low > 0 if slope.n > 1 else None)}"
+                 " |")
+        d = x["last_minus_first"]
+        L.append(f"| | last {x['head']} games better than first {x['head']} | "
+                 f"{x['first'].text()} -> {x['last'].text()} (difference {d.text()}) | "
+                 f"{_claim(d.low > 0 if d.n > 1 else None)} |")
+        if opp == "market":
+            ga = x["goals_against_slope_per_100"]
+            L.append(f"| | mostly negative or zero score-rate | mean {x['mean_score_rate'].text()}"
+                     f" | {_claim(x['mean_score_rate'].mean <= 0.5)} |")
+            L.append(f"| | fewer goals received as training goes on | goals against per game "
+                     f"{x['goals_against_first'].text('{:.2f}')} -> "
+                     f"{x['goals_against_last'].text('{:.2f}')}; slope {ga.text()} per 100 games"
+                     f" | {_claim(ga.high < 0 if ga.n > 1 else None)} |")
+    L.append("")
+    L.append("## Goals per game, first and last games of each stage\n")
+    L.append("| stage | goals for (first -> last) | goals against (first -> last) |")
+    L.append("|---|---|---|")
+    for s, st in enumerate(stages):
+        if stats[s]:
+            x = stats[s]
+            L.append(f"| {x['opponent']} | {x['goals_for_first'].text('{:.2f}')} -> "
+                     f"{x['goals_for_last'].text('{:.2f}')} | "
+                     f"{x['goals_against_first'].text('{:.2f}')} -> "
+                     f"{x['goals_against_last'].text('{:.2f}')} |")
+    L.append("")
+    L.append("## Carry-over between stages\n")
+    L.append(f"Mean score-rate of the first {CARRY_GAMES} games against each new opponent with "
+             "the table carried from the previous stages, beside a fresh (uniform) table "
+             "learning against the same opponent from scratch.\n")
+    L.append("| stage | carried table | fresh table | difference | carried helps? |")
+    L.append("|---|---|---|---|---|")
+    for s in range(1, len(stages)):
+        c = A.carry_over(rows, fresh, s, CARRY_GAMES)
+        if c:
+            L.append(f"| {c['opponent']} | {c['carried'].text()} | {c['fresh'].text()} | "
+                     f"{c['difference'].text()} | "
+                     f"{_claim(c['difference'].low > 0 if c['difference'].n > 1 else None)} |")
+    L.append("")
+    L.append("## Action mix\n")
+    L.append("Share of the field players' decisions per action, by stage:\n")
+    L.append("| stage | " + " | ".join(A.ACTIONS) + " |")
+    L.append("|---|" + "---|" * len(A.ACTIONS))
+    for s, (opp, _) in enumerate(stages):
+        mix = A.action_mix(rows, s)
+        L.append(f"| {opp} | " + " | ".join(f"{v:.2f}" for v in mix) + " |")
+    L.append("")
+    L.append("## Formation\n")
+    L.append("![formation](formation.png)\n")
+    L.append("Diamond share: the fraction of ticks (last game of each stage) with exactly one "
+             "attacker, the player nearest the ball, two supporters on opposite sides of the "
+             "ball and one defender behind it.\n")
+    L.append("| stage | diamond share | mean position by action (dx, mean abs dy), m |")
+    L.append("|---|---|---|")
+    for s, (opp, _) in enumerate(stages):
+        f = A.formation_summary(formations, s)
+        if f:
+            pos = "; ".join(f"{a} ({v['dx']:+.2f}, {v['dy_abs']:.2f})"
+                            for a, v in f["actions"].items())
+            L.append(f"| {opp} | {f['diamond'].text('{:.3f}')} | {pos} |")
+    L.append("")
+    return "\n".join(L) + "\n"

@@ -1,0 +1,146 @@
+"""Running units of work in parallel: a local process pool, or a Ray cluster.
+
+The driver alone writes the results store.  Each unit (combo, seed) advances in chunks
+of games; a chunk's rows and the learner's checkpoint after it are written in one
+transaction when it comes back, and the unit's next chunk is submitted from that
+checkpoint.  A killed run, started again, continues every unit from its last checkpoint
+and ends with exactly the rows an uninterrupted run would have.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+from collections.abc import Callable
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+from antsoccer.errors import AntsoccerError
+from antsoccer.experiments.curriculum import UnitSpec, play_chunk
+from antsoccer.experiments.store import ResultsStore
+
+
+class LocalExecutor:
+    """A pool of worker processes on this machine (spawned: nothing inherited by fork)."""
+
+    def __init__(self, workers: int):
+        self.workers = max(1, int(workers))
+        self.pool = ProcessPoolExecutor(max_workers=self.workers,
+                                        mp_context=mp.get_context("spawn"))
+
+    def submit(self, fn, *args):
+        return self.pool.submit(fn, *args)
+
+    def wait_any(self, handles):
+        done, _ = wait(handles, return_when=FIRST_COMPLETED)
+        return done
+
+    @staticmethod
+    def result(handle):
+        return handle.result()
+
+    def shutdown(self, cancel: bool = False) -> None:
+        self.pool.shutdown(wait=not cancel, cancel_futures=cancel)
+
+
+class RayExecutor:
+    """Tasks on a Ray cluster (``--executor ray [--address ADDR]``); Ray is an optional extra."""
+
+    def __init__(self, address: str | None = None, workers: int | None = None):
+        try:
+            import ray
+        except ImportError:
+            raise AntsoccerError("the Ray executor needs Ray: pip install 'antsoccer[ray]'"
+                                 ) from None
+        self.ray = ray
+        if not ray.is_initialized():
+            kwargs = {"include_dashboard": False, "log_to_driver": False,
+                      "ignore_reinit_error": True}
+            if address:
+                kwargs["address"] = address
+            elif workers:
+                kwargs["num_cpus"] = int(workers)
+            ray.init(**kwargs)
+        self.workers = int(ray.available_resources().get("CPU", 1)) if workers is None \
+            else int(workers)
+        self._remote = {}
+
+    def submit(self, fn, *args):
+        if fn not in self._remote:
+            self._remote[fn] = self.ray.remote(fn)
+        return self._remote[fn].remote(*args)
+
+    def wait_any(self, handles):
+        done, _ = self.ray.wait(list(handles), num_returns=1)
+        return set(done)
+
+    def result(self, handle):
+        return self.ray.get(handle)
+
+    def shutdown(self, cancel: bool = False) -> None:
+        if cancel:
+            return
+
+
+def warm_up() -> None:
+    """Compile (or load) the game loop once in the driver before workers start, so that
+    they all load it from the cache instead of compiling it side by side."""
+    from antsoccer.config import MatchConfig, RulesConfig
+    from antsoccer.teams.braitenberg import LearningTeam
+
+    LearningTeam().play("null", seed=0, config=MatchConfig(rules=RulesConfig(length_s=0.1)))
+
+
+def make_executor(kind: str, workers: int, address: str | None = None):
+    if kind == "local":
+        return LocalExecutor(workers)
+    if kind == "ray":
+        return RayExecutor(address, workers if not address else None)
+    raise AntsoccerError(f"unknown executor {kind!r}; choose local or ray")
+
+
+def run_units(store: ResultsStore, units: list[tuple[str, int, UnitSpec]], executor,
+              chunk: int = 1, on_progress: Callable | None = None) -> None:
+    """Run (or resume) every unit to its end; rows are stored as each chunk comes back.
+
+    on_progress(combo, seed, rows) is called after each stored chunk.
+    """
+    todo = []
+    warm_up()
+    for combo, seed, spec in units:
+        if store.unit_status(combo, seed) == "done":
+            continue
+        store.start_unit(combo, seed, spec.to_dict(), spec.stages)
+        todo.append((combo, seed, spec))
+    in_flight = {}
+    queue = list(todo)
+
+    def submit(combo, seed, spec, ckpt):
+        handle = executor.submit(play_chunk, combo, seed, spec.to_dict(), ckpt, chunk)
+        in_flight[handle] = (combo, seed, spec)
+
+    def fill():
+        while queue and len(in_flight) < executor.workers:
+            combo, seed, spec = queue.pop(0)
+            ckpt = store.checkpoint(combo, seed)
+            if ckpt is not None and ckpt.index >= spec.total_games:
+                store.finish_unit(combo, seed)
+                continue
+            submit(combo, seed, spec, ckpt)
+
+    try:
+        fill()
+        while in_flight:
+            for handle in executor.wait_any(set(in_flight)):
+                combo, seed, spec = in_flight.pop(handle)
+                rows, ckpt, formations = executor.result(handle)
+                store.add_games(rows, ckpt, formations)
+                if on_progress:
+                    on_progress(combo, seed, rows)
+                if ckpt.index >= spec.total_games:
+                    store.finish_unit(combo, seed)
+                else:
+                    submit(combo, seed, spec, ckpt)
+            fill()
+    except BaseException:
+        executor.shutdown(cancel=True)
+        raise
+    executor.shutdown()

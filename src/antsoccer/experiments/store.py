@@ -1,0 +1,232 @@
+"""The results store: one SQLite database per run directory, written by the driver alone.
+
+Tables (plain SQLite; read them with ``sqlite3`` or ``pandas.read_sql``):
+
+- ``meta(key, value)``: ``format`` ("antsoccer-results"), ``version``, ``config`` (the run's
+  full configuration as JSON: the unit spec, combos, seeds), ``package_version``,
+  ``created``, ``command``.
+- ``runs(combo, seed, config, package_version, status, started, finished, wall_s)``: one
+  row per unit (a combination of parameters and a seed).
+- ``stages(combo, seed, stage, opponent, games)``.
+- ``games(combo, seed, stage, game, opponent, game_seed, own_goals, opp_goals,
+  score_rate, own_goal_ticks, opp_goal_ticks, action_counts, decisions, explored, wall_s)``:
+  one row per game; goal ticks and action counts are JSON lists.
+- ``checkpoints(combo, seed, next_index, games_played, q)``: the learner after the last
+  stored game (q: float64 bytes, little endian), written in the same transaction as the
+  games, so a killed run resumes exactly where its rows end.
+- ``formations(combo, seed, stage, game, n_ticks, n_players, data)``: each field player's
+  (action, dx, dy) relative to the ball per tick (float32 bytes), for the formation study.
+"""
+
+from __future__ import annotations
+
+import json
+import sqlite3
+import time
+from pathlib import Path
+
+import numpy as np
+
+from antsoccer import __version__
+from antsoccer.errors import AntsoccerError, FileFormatError
+
+FORMAT = "antsoccer-results"
+VERSION = 1
+
+SCHEMA = """
+CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS runs (
+    combo TEXT NOT NULL, seed INTEGER NOT NULL, config TEXT NOT NULL,
+    package_version TEXT NOT NULL, status TEXT NOT NULL, started REAL, finished REAL,
+    wall_s REAL, PRIMARY KEY (combo, seed));
+CREATE TABLE IF NOT EXISTS stages (
+    combo TEXT NOT NULL, seed INTEGER NOT NULL, stage INTEGER NOT NULL,
+    opponent TEXT NOT NULL, games INTEGER NOT NULL, PRIMARY KEY (combo, seed, stage));
+CREATE TABLE IF NOT EXISTS games (
+    combo TEXT NOT NULL, seed INTEGER NOT NULL, stage INTEGER NOT NULL, game INTEGER NOT NULL,
+    opponent TEXT NOT NULL, game_seed INTEGER NOT NULL, own_goals INTEGER NOT NULL,
+    opp_goals INTEGER NOT NULL, score_rate REAL NOT NULL, own_goal_ticks TEXT NOT NULL,
+    opp_goal_ticks TEXT NOT NULL, action_counts TEXT NOT NULL, decisions INTEGER NOT NULL,
+    explored INTEGER NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY (combo, seed, stage, game));
+CREATE TABLE IF NOT EXISTS checkpoints (
+    combo TEXT NOT NULL, seed INTEGER NOT NULL, next_index INTEGER NOT NULL,
+    games_played INTEGER NOT NULL, n_states INTEGER NOT NULL, q BLOB NOT NULL,
+    PRIMARY KEY (combo, seed));
+CREATE TABLE IF NOT EXISTS formations (
+    combo TEXT NOT NULL, seed INTEGER NOT NULL, stage INTEGER NOT NULL, game INTEGER NOT NULL,
+    n_ticks INTEGER NOT NULL, n_players INTEGER NOT NULL, data BLOB NOT NULL,
+    PRIMARY KEY (combo, seed, stage, game));
+"""
+
+GAME_COLUMNS = ("combo", "seed", "stage", "game", "opponent", "game_seed", "own_goals",
+                "opp_goals", "score_rate", "own_goal_ticks", "opp_goal_ticks", "action_counts",
+                "decisions", "explored", "wall_s")
+#: the columns that are results (the same whether or not a run was interrupted)
+RESULT_COLUMNS = GAME_COLUMNS[:-1]
+
+
+def _lock_directory(run_dir: Path):
+    """An exclusive lock on the run directory: one driver writes a results store."""
+    import fcntl
+
+    fh = open(run_dir / ".lock", "w")  # noqa: SIM115 (held for the store's lifetime)
+    try:
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        fh.close()
+        raise AntsoccerError(f"{run_dir} is in use by another antsoccer process "
+                             "(one driver per run directory)") from None
+    return fh
+
+
+class ResultsStore:
+    """The run directory's ``results.sqlite``; refuses to mix runs of different configs."""
+
+    def __init__(self, path: str | Path, config: dict | None = None, command: str = ""):
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._lock = _lock_directory(self.path.parent)
+        try:
+            self.db = sqlite3.connect(self.path, timeout=2.0, isolation_level=None)
+            self.db.executescript(SCHEMA)
+            meta = dict(self.db.execute("SELECT key, value FROM meta"))
+        except sqlite3.OperationalError as exc:
+            self._lock.close()
+            if "locked" in str(exc) or "busy" in str(exc):
+                raise AntsoccerError(f"{self.path} is locked by another program; "
+                                     "nothing was written") from None
+            raise FileFormatError(f"{self.path} is not a usable results database ({exc}); "
+                                  "nothing was written") from None
+        except sqlite3.DatabaseError as exc:
+            self._lock.close()
+            raise FileFormatError(f"{self.path} is not a results database ({exc}); "
+                                  "nothing was written") from None
+        if meta:
+            if meta.get("format") != FORMAT:
+                raise FileFormatError(f"{self.path} is not an antsoccer results database")
+            if meta.get("version") != str(VERSION):
+                raise FileFormatError(f"{self.path}: results format version "
+                                      f"{meta.get('version')}, this antsoccer writes {VERSION}")
+            old = json.loads(meta["config"])
+            if config is not None and old != config:
+                diff = sorted(k for k in set(old) | set(config) if old.get(k) != config.get(k))
+                raise AntsoccerError(
+                    f"{self.path.parent} holds a run with another configuration (differs in: "
+                    f"{', '.join(diff)}); nothing was written: use another --out directory")
+            self.config = old
+        else:
+            if config is None:
+                raise FileFormatError(f"{self.path} holds no antsoccer results")
+            self._write_meta(config, command)
+            self.config = config
+
+    def _write_meta(self, config: dict, command: str) -> None:
+        rows = {"format": FORMAT, "version": str(VERSION), "config": json.dumps(config),
+                "package_version": __version__, "created": time.strftime("%Y-%m-%dT%H:%M:%S"),
+                "command": command}
+        self.db.execute("BEGIN")
+        self.db.executemany("INSERT OR REPLACE INTO meta VALUES (?, ?)", rows.items())
+        self.db.execute("COMMIT")
+
+    @classmethod
+    def open_existing(cls, run_dir: str | Path) -> ResultsStore:
+        path = Path(run_dir) / "results.sqlite"
+        if not path.is_file():
+            raise FileFormatError(f"no results.sqlite in {run_dir}")
+        return cls(path, None)
+
+    def close(self) -> None:
+        self.db.close()
+        self._lock.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    # -- units --------------------------------------------------------------------------
+    def start_unit(self, combo: str, seed: int, unit_config: dict, stages) -> None:
+        self.db.execute("BEGIN")
+        self.db.execute(
+            "INSERT OR IGNORE INTO runs VALUES (?, ?, ?, ?, 'running', ?, NULL, NULL)",
+            (combo, seed, json.dumps(unit_config), __version__, time.time()))
+        self.db.executemany("INSERT OR IGNORE INTO stages VALUES (?, ?, ?, ?, ?)",
+                            [(combo, seed, i, o, n) for i, (o, n) in enumerate(stages)])
+        self.db.execute("COMMIT")
+
+    def unit_status(self, combo: str, seed: int) -> str | None:
+        row = self.db.execute("SELECT status FROM runs WHERE combo=? AND seed=?",
+                              (combo, seed)).fetchone()
+        return row[0] if row else None
+
+    def checkpoint(self, combo: str, seed: int):
+        """The stored Checkpoint of a unit, or None."""
+        from antsoccer.experiments.curriculum import Checkpoint
+
+        row = self.db.execute("SELECT next_index, games_played, n_states, q FROM checkpoints "
+                              "WHERE combo=? AND seed=?", (combo, seed)).fetchone()
+        if row is None:
+            return None
+        q = np.frombuffer(row[3], dtype="<f8").reshape(row[2], -1).copy()
+        return Checkpoint(int(row[0]), int(row[1]), q)
+
+    def add_games(self, rows: list[dict], ckpt, formations=()) -> None:
+        """Rows of consecutive games of one unit and the checkpoint after them, atomically."""
+        if not rows:
+            return
+        combo, seed = rows[0]["combo"], rows[0]["seed"]
+        values = []
+        for r in rows:
+            r = dict(r)
+            for key in ("own_goal_ticks", "opp_goal_ticks", "action_counts"):
+                r[key] = json.dumps(r[key])
+            values.append(tuple(r[c] for c in GAME_COLUMNS))
+        q = np.ascontiguousarray(ckpt.q, dtype="<f8")
+        self.db.execute("BEGIN")
+        self.db.executemany(f"INSERT INTO games VALUES ({', '.join('?' * len(GAME_COLUMNS))})",
+                            values)
+        self.db.execute("INSERT OR REPLACE INTO checkpoints VALUES (?, ?, ?, ?, ?, ?)",
+                        (combo, seed, ckpt.index, ckpt.games_played, q.shape[0], q.tobytes()))
+        for stage, game, data in formations:
+            data = np.ascontiguousarray(data, dtype="<f4")
+            self.db.execute("INSERT OR REPLACE INTO formations VALUES (?, ?, ?, ?, ?, ?, ?)",
+                            (combo, seed, stage, game, data.shape[0], data.shape[1],
+                             data.tobytes()))
+        self.db.execute("COMMIT")
+
+    def finish_unit(self, combo: str, seed: int) -> None:
+        self.db.execute("BEGIN")
+        wall = self.db.execute("SELECT COALESCE(SUM(wall_s), 0) FROM games WHERE combo=? AND "
+                               "seed=?", (combo, seed)).fetchone()[0]
+        self.db.execute("UPDATE runs SET status='done', finished=?, wall_s=? WHERE combo=? AND "
+                        "seed=?", (time.time(), wall, combo, seed))
+        self.db.execute("COMMIT")
+
+    # -- reading ------------------------------------------------------------------------
+    def games(self, combo: str | None = None) -> list[dict]:
+        sql = f"SELECT {', '.join(GAME_COLUMNS)} FROM games"
+        args: tuple = ()
+        if combo is not None:
+            sql += " WHERE combo=?"
+            args = (combo,)
+        sql += " ORDER BY combo, seed, stage, game"
+        out = []
+        for row in self.db.execute(sql, args):
+            r = dict(zip(GAME_COLUMNS, row))
+            for key in ("own_goal_ticks", "opp_goal_ticks", "action_counts"):
+                r[key] = json.loads(r[key])
+            out.append(r)
+        return out
+
+    def formations(self, combo: str) -> list[tuple[int, int, int, np.ndarray]]:
+        out = []
+        for seed, stage, game, t, n, data in self.db.execute(
+                "SELECT seed, stage, game, n_ticks, n_players, data FROM formations WHERE "
+                "combo=? ORDER BY seed, stage, game", (combo,)):
+            out.append((seed, stage, game, np.frombuffer(data, "<f4").reshape(t, n, 3)))
+        return out
+
+    def units(self) -> list[tuple[str, int, str, float | None]]:
+        return list(self.db.execute("SELECT combo, seed, status, wall_s FROM runs ORDER BY "
+                                    "combo, seed"))

@@ -1,0 +1,248 @@
+"""The learning team's parameters: one frozen, validated dataclass, every value named.
+
+Defaults follow ``shared/spec/learning-team.md``: the paper's values where it gives them
+(K in (0.5, 1), GD = 3 x 3, HS = 10), the spec's **[default]** where the paper is silent.
+The paper's short names are accepted as aliases wherever a config is read from text
+(``--param K=0.7``, JSON files): ``K``, ``GD`` (``3x3`` or ``3``), ``HS``, ``I``, ``D``,
+``lambda``.  Units: metres, seconds, degrees where the name says so.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass, fields, replace
+from pathlib import Path
+
+from antsoccer.errors import ConfigError
+
+#: the paper's names -> field names (GD is special: it sets grid_rows and grid_cols)
+ALIASES = {
+    "K": "exploration_k",
+    "HS": "history_size",
+    "I": "immediate_reward",
+    "D": "delayed_reward",
+    "lambda": "lam",
+}
+
+
+@dataclass(frozen=True)
+class LearnerConfig:
+    """Everything the Braitenberg learning team can be told (see the module docstring)."""
+
+    # -- learning (paper section III, spec 4) --
+    exploration_k: float = 0.7  #: K: exploration rate epsilon(t) = K ** (t / exploration_tau_s)
+    exploration_tau_s: float = 10.0  #: s of game time per factor K (restarts each game)
+    grid_rows: int = 3  #: GD rows (across the field, y)
+    grid_cols: int = 3  #: GD columns (along the field, x; column 0 at the own goal)
+    history_size: int = 10  #: HS: (state, action) entries rewarded by a goal
+    immediate_reward: float = 1.0  #: I: magnitude of the immediate reward / punishment
+    delayed_reward: float = 10.0  #: D: a goal adds alpha * (+-D / k) to the k-th latest entry
+    alpha: float = 0.05  #: learning rate (spec proposes 0.1; 0.05 measured more stable)
+    gamma: float = 0.9  #: discount per decision
+    lam: float = 0.8  #: lambda of the eligibility traces
+    replacing_traces: bool = True  #: replacing (True) or accumulating (False) traces
+    prob_eps: float = 0.01  #: eps of the normalisation p = (Q - min Q + eps) / sum(...)
+    decision_interval_s: float = 1.0  #: re-decide at least this often (s of game time)
+    redecide_on_state_change: bool = True  #: also re-decide whenever the state changes
+    progress_threshold: float = 0.05  #: m the ball must gain (lose) towards their goal
+    touch_margin: float = 0.01  #: m beyond contact (robot radius) that counts as a touch
+    require_touch: bool = True  #: immediate rewards only for actions in which the robot
+    #: itself touched the ball (False: every robot shares the team's ball events)
+    forced_action: int = -1  #: debug: every field player runs this action (0..4), no learning
+    # -- motion (spec 1, Arkin/Balch motor-schema shapes) --
+    kick_threshold_deg: float = 15.0  #: kick when the aim point is this close to the heading
+    attraction_ramp: float = 0.10  #: m: attraction fades linearly inside this distance
+    robot_sphere: float = 0.30  #: m (centre distance): robots repel inside this
+    robot_safety: float = 0.12  #: m (centre distance): robot repulsion saturates (at 1)
+    wall_sphere: float = 0.15  #: m (centre to wall): walls repel inside this
+    wall_safety: float = 0.06  #: m: wall repulsion saturates (at 1)
+    robot_gain: float = 1.0  #: weight of the robot repulsion
+    wall_gain: float = 1.0  #: weight of the wall repulsion
+    approach_radius: float = 0.30  #: m: farther from the ball, head for the point behind it
+    circle_radius: float = 0.15  #: m: the distance kept while circling round the ball
+    behind_distance: float = 0.10  #: m: the point behind the ball on the ball-target line
+    dribble_cone_deg: float = 20.0  #: inside this cone behind the ball, drive through it
+    defend_ball_gain: float = 1.0  #: defend: pull towards the ball
+    defend_goal_gain: float = 1.0  #: defend: pull towards the home goal
+    support_goal_gain: float = 0.5  #: support: pull towards the opponent goal
+    support_sphere: float = 0.45  #: m: support's push from the ball is 0 at this distance
+    support_safety: float = 0.15  #: m: ... and 1 at this one (a spring: pulls back beyond)
+    support_lane_sphere: float = 0.35  #: m: support keeps out of the ball-goal lane this far
+    support_lane_gain: float = 1.0  #: weight of the lane push (0: pure two-primitive support)
+    pass_to_goalie: bool = False  #: may the passes choose the goalie as receiver
+    goalie_line: float = 0.12  #: m in front of the goal line (one robot diameter)
+    goalie_kicks: bool = False  #: goalie kicks when it can and faces away from its goal
+
+    def __post_init__(self):
+        validate(self)
+
+    # -- derived --
+    @property
+    def n_cells(self) -> int:
+        return self.grid_rows * self.grid_cols
+
+    @property
+    def n_states(self) -> int:
+        return self.n_cells * 9
+
+    @property
+    def gd(self) -> str:
+        return f"{self.grid_rows}x{self.grid_cols}"
+
+    # -- conversions --
+    def with_(self, **changes) -> LearnerConfig:
+        return replace(self, **changes)
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: dict) -> LearnerConfig:
+        """Build from a mapping; the paper's names are accepted; unknown keys are refused."""
+        if not isinstance(data, dict):
+            raise ConfigError(f"a learner config must be a JSON object, got {type(data).__name__}")
+        return cls(**_normalise_keys(data))
+
+    def to_json_file(self, path) -> None:
+        Path(path).write_text(json.dumps(self.to_dict(), indent=2) + "\n")
+
+    @classmethod
+    def from_json_file(cls, path) -> LearnerConfig:
+        p = Path(path)
+        try:
+            data = json.loads(p.read_text())
+        except FileNotFoundError:
+            raise ConfigError(f"config file {p} does not exist") from None
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+            raise ConfigError(f"config file {p} is not valid JSON: {exc}") from None
+        return cls.from_dict(data)
+
+    def with_params(self, params) -> LearnerConfig:
+        """Apply ``NAME=VALUE`` strings (``K=0.7``, ``GD=4x4``, ``alpha=0.2`` ...)."""
+        changes = {}
+        for text in params or ():
+            if "=" not in text:
+                raise ConfigError(f"--param expects NAME=VALUE, got {text!r}")
+            key, _, value = text.partition("=")
+            changes[key.strip()] = value.strip()
+        merged = self.to_dict()
+        merged.update(_normalise_keys(changes, from_text=True))
+        return LearnerConfig(**merged)
+
+
+def _field_types() -> dict:
+    return {f.name: f.type for f in fields(LearnerConfig)}
+
+
+def _parse_gd(value) -> tuple[int, int]:
+    text = str(value).lower().replace(" ", "")
+    try:
+        if "x" in text:
+            r, c = text.split("x")
+            return int(r), int(c)
+        n = int(text)
+        return n, n
+    except ValueError:
+        raise ConfigError(f"GD must look like ROWSxCOLS (e.g. 3x3) or N, got {value!r}") from None
+
+
+def _convert(name: str, value, typ: str):
+    if typ == "bool":
+        if isinstance(value, bool):
+            return value
+        text = str(value).strip().lower()
+        if text in ("1", "true", "yes", "on"):
+            return True
+        if text in ("0", "false", "no", "off"):
+            return False
+        raise ConfigError(f"{name} must be true or false, got {value!r}")
+    if typ == "int":
+        if isinstance(value, bool):
+            raise ConfigError(f"{name} must be an integer, got {value!r}")
+        if isinstance(value, int):
+            return value
+        if isinstance(value, float) and value.is_integer():
+            return int(value)
+        try:
+            return int(str(value))
+        except ValueError:
+            raise ConfigError(f"{name} must be an integer, got {value!r}") from None
+    try:
+        if isinstance(value, bool):
+            raise ValueError
+        return float(value)
+    except (TypeError, ValueError):
+        raise ConfigError(f"{name} must be a number, got {value!r}") from None
+
+
+def _normalise_keys(data: dict, from_text: bool = False) -> dict:
+    types = _field_types()
+    out = {}
+    for key, value in data.items():
+        if key == "GD":
+            out["grid_rows"], out["grid_cols"] = _parse_gd(value)
+            continue
+        name = ALIASES.get(key, key)
+        if name not in types:
+            known = ", ".join(sorted([*types, *ALIASES, "GD"]))
+            raise ConfigError(f"unknown learner parameter {key!r}; known: {known}")
+        out[name] = _convert(name, value, types[name])
+    return out
+
+
+def validate(cfg: LearnerConfig) -> None:
+    """Refuse impossible values with a message naming the value and what is allowed."""
+    for f in fields(cfg):
+        v = getattr(cfg, f.name)
+        if f.type == "bool":
+            if not isinstance(v, bool):
+                raise ConfigError(f"{f.name} must be true or false, got {v!r}")
+        elif f.type == "int":
+            if isinstance(v, bool) or not isinstance(v, int):
+                raise ConfigError(f"{f.name} must be an integer, got {v!r}")
+        elif isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise ConfigError(f"{f.name} must be a finite number, got {v!r}")
+
+    def need(ok: bool, msg: str) -> None:
+        if not ok:
+            raise ConfigError(msg)
+
+    need(0.0 <= cfg.exploration_k <= 1.0,
+         f"K (exploration_k) must be in [0, 1], got {cfg.exploration_k}")
+    need(cfg.exploration_tau_s > 0, f"exploration_tau_s must be > 0, got {cfg.exploration_tau_s}")
+    need(1 <= cfg.grid_rows <= 64 and 1 <= cfg.grid_cols <= 64,
+         f"GD must be 1..64 x 1..64, got {cfg.grid_rows}x{cfg.grid_cols}")
+    need(1 <= cfg.history_size <= 10_000,
+         f"HS (history_size) must be in 1..10000, got {cfg.history_size}")
+    need(cfg.immediate_reward >= 0,
+         f"I (immediate_reward) must be >= 0, got {cfg.immediate_reward}")
+    need(cfg.delayed_reward >= 0,
+         f"D (delayed_reward) must be >= 0, got {cfg.delayed_reward}")
+    need(0.0 < cfg.alpha <= 1.0, f"alpha must be in (0, 1], got {cfg.alpha}")
+    need(0.0 <= cfg.gamma <= 1.0, f"gamma must be in [0, 1], got {cfg.gamma}")
+    need(0.0 <= cfg.lam <= 1.0, f"lambda (lam) must be in [0, 1], got {cfg.lam}")
+    need(cfg.prob_eps > 0, f"prob_eps must be > 0, got {cfg.prob_eps}")
+    need(cfg.decision_interval_s > 0,
+         f"decision_interval_s must be > 0, got {cfg.decision_interval_s}")
+    need(cfg.progress_threshold >= 0,
+         f"progress_threshold must be >= 0, got {cfg.progress_threshold}")
+    need(cfg.touch_margin >= 0, f"touch_margin must be >= 0, got {cfg.touch_margin}")
+    need(-1 <= cfg.forced_action <= 4,
+         f"forced_action must be -1 (off) or 0..4, got {cfg.forced_action}")
+    need(0.0 < cfg.dribble_cone_deg < 90.0,
+         f"dribble_cone_deg must be in (0, 90), got {cfg.dribble_cone_deg}")
+    need(0.0 < cfg.kick_threshold_deg <= 180.0,
+         f"kick_threshold_deg must be in (0, 180], got {cfg.kick_threshold_deg}")
+    for name in ("attraction_ramp", "approach_radius", "circle_radius", "behind_distance",
+                 "goalie_line"):
+        need(getattr(cfg, name) > 0, f"{name} must be > 0, got {getattr(cfg, name)}")
+    for name in ("robot_gain", "wall_gain", "defend_ball_gain", "defend_goal_gain",
+                 "support_goal_gain", "support_lane_gain"):
+        need(getattr(cfg, name) >= 0, f"{name} must be >= 0, got {getattr(cfg, name)}")
+    for sphere, safety in (("robot_sphere", "robot_safety"), ("wall_sphere", "wall_safety"),
+                           ("support_sphere", "support_safety")):
+        s_val, f_val = getattr(cfg, sphere), getattr(cfg, safety)
+        need(0 <= f_val < s_val, f"{safety} ({f_val}) must be >= 0 and below {sphere} ({s_val})")
+    need(cfg.support_lane_sphere > 0,
+         f"support_lane_sphere must be > 0, got {cfg.support_lane_sphere}")

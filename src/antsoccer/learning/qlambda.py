@@ -1,0 +1,165 @@
+"""Watkins's Q(lambda) over one table shared by a team's field players.
+
+The table ``q`` is a flat float64 array of ``n_states * n_actions`` values (entry
+``s * n_actions + a``); every robot owns a trace array of the same shape.  One *step* is
+one decision of one robot: the robot took action ``a`` in state ``s``, got reward ``r``,
+is now in ``s2`` and has chosen ``a2``; :func:`watkins_update` then does (Sutton & Barto,
+*Reinforcement Learning*, 1998, Fig. 7.14)::
+
+    a* = argmax_b Q(s2, b)          (a* = a2 when a2 ties for the maximum)
+    delta = r + gamma * Q(s2, a*) - Q(s, a)
+    e(s, a) = 1                     (replacing; the other actions of s are cleared)
+              or e(s, a) + 1        (accumulating)
+    Q += alpha * delta * e          (all entries)
+    e *= gamma * lambda   if a2 == a*   else   e = 0     (the cut on exploration)
+
+Action choice (:func:`choose`): with probability epsilon a uniformly random action
+(exploration), otherwise the action of highest probability, ties broken uniformly at
+random.  epsilon follows the schedule ``K ** (t / tau)`` of the game time t (restarting
+at every kick-off of a game).  Probabilities are the Q values of a state normalised to
+sum to 1 (:func:`probabilities`), so all-equal Q (the initial table) gives 1/n = 0.2.
+
+Random numbers come from a small xorshift64* generator whose state lives in an int64
+array slot, so a compiled team can carry it in its memory.  Only numpy and numba here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+N_ACTIONS = 5
+
+
+# -- random numbers -------------------------------------------------------------------
+
+
+@njit(cache=True)
+def seed_rng(state, slot, seed):
+    """Put a non-zero generator state derived from ``seed`` (splitmix64) in state[slot]."""
+    z = np.uint64(seed) + np.uint64(0x9E3779B97F4A7C15)
+    z = (z ^ (z >> np.uint64(30))) * np.uint64(0xBF58476D1CE4E5B9)
+    z = (z ^ (z >> np.uint64(27))) * np.uint64(0x94D049BB133111EB)
+    z = z ^ (z >> np.uint64(31))
+    if z == np.uint64(0):
+        z = np.uint64(1)
+    state[slot] = np.int64(z)
+
+
+@njit(cache=True)
+def next_u64(state, slot):
+    x = np.uint64(state[slot])
+    x ^= x >> np.uint64(12)
+    x ^= x << np.uint64(25)
+    x ^= x >> np.uint64(27)
+    state[slot] = np.int64(x)
+    return x * np.uint64(0x2545F4914F6CDD1D)
+
+
+@njit(cache=True)
+def uniform(state, slot):
+    """A double uniform in [0, 1)."""
+    return float(next_u64(state, slot) >> np.uint64(11)) * (1.0 / 9007199254740992.0)
+
+
+@njit(cache=True)
+def randint(state, slot, n):
+    """An integer uniform in 0 .. n-1."""
+    return int(uniform(state, slot) * n)
+
+
+# -- the policy -----------------------------------------------------------------------
+
+
+@njit(cache=True)
+def epsilon_at(k, t_s, tau_s):
+    """Exploration rate at game time t_s: K ** (t / tau)."""
+    return k ** (t_s / tau_s)
+
+
+@njit(cache=True)
+def max_q(q, s, n_actions):
+    base = s * n_actions
+    m = q[base]
+    for a in range(1, n_actions):
+        if q[base + a] > m:
+            m = q[base + a]
+    return m
+
+
+@njit(cache=True)
+def greedy(q, s, n_actions, rng, slot):
+    """The action of highest Q in state s, ties broken uniformly at random."""
+    base = s * n_actions
+    m = max_q(q, s, n_actions)
+    n_best = 0
+    for a in range(n_actions):
+        if q[base + a] == m:
+            n_best += 1
+    pick = randint(rng, slot, n_best) if n_best > 1 else 0
+    for a in range(n_actions):
+        if q[base + a] == m:
+            if pick == 0:
+                return a
+            pick -= 1
+    return 0
+
+
+@njit(cache=True)
+def choose(q, s, n_actions, eps, rng, slot):
+    """Epsilon-greedy choice: returns (action, exploratory) where exploratory means the
+    action is not greedy (a random draw that hit a best action is not exploratory)."""
+    if eps > 0.0 and uniform(rng, slot) < eps:
+        a = randint(rng, slot, n_actions)
+        return a, q[s * n_actions + a] != max_q(q, s, n_actions)
+    return greedy(q, s, n_actions, rng, slot), False
+
+
+# -- learning -------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_actions):
+    """One Watkins Q(lambda) step (see the module docstring). Returns delta."""
+    best = max_q(q, s2, n_actions)
+    # a* = a2 when a2 ties for the best, so Q(s2, a*) = best either way
+    greedy_next = q[s2 * n_actions + a2] == best
+    delta = r + gamma * best - q[s * n_actions + a]
+    if replacing:
+        base = s * n_actions
+        for b in range(n_actions):
+            e[base + b] = 0.0
+        e[base + a] = 1.0
+    else:
+        e[s * n_actions + a] += 1.0
+    decay = gamma * lam if greedy_next else 0.0
+    ad = alpha * delta
+    for i in range(q.shape[0]):
+        ei = e[i]
+        if ei != 0.0:
+            q[i] += ad * ei
+            ei *= decay
+            e[i] = ei if ei > 1e-12 else 0.0
+    return delta
+
+
+@njit(cache=True)
+def normalise_row(q, s, n_actions, eps, out):
+    """out[0:n] = (Q(s,.) - min + eps) / sum(...): the probabilities of state s."""
+    base = s * n_actions
+    m = q[base]
+    for a in range(1, n_actions):
+        m = min(m, q[base + a])
+    tot = 0.0
+    for a in range(n_actions):
+        out[a] = q[base + a] - m + eps
+        tot += out[a]
+    for a in range(n_actions):
+        out[a] /= tot
+
+
+def probabilities(q: np.ndarray, eps: float = 0.01) -> np.ndarray:
+    """Probabilities of a table q[n_states, n_actions] (vectorised normalise_row)."""
+    q = np.asarray(q, dtype=np.float64)
+    p = q - q.min(axis=-1, keepdims=True) + eps
+    return p / p.sum(axis=-1, keepdims=True)

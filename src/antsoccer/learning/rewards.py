@@ -1,0 +1,75 @@
+"""The paper's rewards: immediate (magnitude I) and delayed (magnitude D).
+
+**Immediate** (:func:`action_reward`), given when a robot's action ends (at its next
+decision).  The paper rewards an action "whether it pushed the ball closer to the opponent
+goal, or one of the teammates or the robot itself touching the ball again in the next
+step", and punishes the ball going back or an opponent getting it.  Read as credit for
+the robot's *own* ball play (``require_touch``, the default), over the action's duration:
+
+- no reward at all unless the robot itself touched (pushed or kicked) the ball;
+- *good*: the ball got at least ``threshold`` m closer to the opponent goal, or a
+  teammate touched it too (the ball stayed ours: a pass arrived);
+- *bad*: the ball got at least ``threshold`` m closer to the own goal, or an opponent
+  touched it ("an opponent got it");
+
+reward = ``I * (good - bad)``, so +I, 0 or -I.  With ``require_touch`` off every robot is
+rewarded for the team's ball events (its own touch then counts as good too).
+
+**Delayed** (:func:`apply_delayed`): when a goal is scored, the last HS (state, action)
+entries of each robot's history are rewarded (goal scored) or punished (goal received),
+each inversely proportional to its temporal distance from the last action: the k-th most
+recent entry (k = 1 the latest) gets ``D / k``, applied as ``Q += alpha * (+-D / k)``.
+
+A history is a ring buffer of ``HS`` flat table indices ``s * n_actions + a`` (an entry is
+added when the robot's (state, action) changes) with a head (next write position) and a
+count.  Only numpy and numba here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def action_reward(progress, threshold, self_touch, mate_touch, opp_touch, magnitude,
+                  require_touch):
+    """The immediate reward of one finished action (see the module docstring)."""
+    if require_touch:
+        if not self_touch:
+            return 0.0
+        return immediate_reward(progress, threshold, mate_touch, opp_touch, magnitude)
+    return immediate_reward(progress, threshold, self_touch or mate_touch, opp_touch,
+                            magnitude)
+
+
+@njit(cache=True)
+def immediate_reward(progress, threshold, our_touch, opp_touch, magnitude):
+    """+I / 0 / -I: progress = how much closer (m) the ball came to the opponent goal."""
+    good = 1 if (progress >= threshold and progress > 0.0) or our_touch else 0
+    bad = 1 if (progress <= -threshold and progress < 0.0) or opp_touch else 0
+    return magnitude * (good - bad)
+
+
+def delayed_weights(n: int, magnitude: float) -> np.ndarray:
+    """The delayed reward of the k-th most recent entry, k = 1..n: D / k."""
+    return magnitude / np.arange(1, n + 1, dtype=np.float64)
+
+
+@njit(cache=True)
+def history_push(hist, size, head, count, entry):
+    """Append entry unless it equals the latest one. Returns (head, count)."""
+    if count > 0:
+        latest = hist[(head - 1) % size]
+        if latest == entry:
+            return head, count
+    hist[head] = entry
+    return (head + 1) % size, min(count + 1, size)
+
+
+@njit(cache=True)
+def apply_delayed(q, hist, size, head, count, sign, magnitude, alpha):
+    """Q[entry_k] += alpha * sign * D / k for the k-th most recent history entry."""
+    for k in range(1, count + 1):
+        entry = hist[(head - k) % size]
+        q[entry] += alpha * sign * magnitude / k

@@ -1,0 +1,123 @@
+"""The paper's state: (ballCell, closest, dominance), all in the team's own frame.
+
+Positions given to these functions must already be in the team's own (mirrored) frame,
+in which the team attacks +x: the field is ``|x| <= half_length``, ``|y| <= half_width``,
+the own goal at ``x = -half_length``.  Then one table serves either side.
+
+- ``ballCell``: the ball's cell in a ``rows x cols`` grid (GD).  Column 0 is at the own
+  goal (x = -half_length), column ``cols-1`` at the opponent goal; row 0 at
+  ``y = -half_width``.  ``cell = row * cols + col``.  Points on or beyond a border are
+  clamped into the border cells (the ball can sit a little past the West end wall).
+- ``closest``: who is nearest to the ball, by centre distance: ``ME`` (0), ``TEAMMATE`` (1),
+  ``OPPONENT`` (2).  Ties go to me, then to a teammate.
+- ``dominance`` in the ball's cell: (teammates in the cell, the robot itself included when
+  it is there) minus (opponents in the cell): ``OURS`` (2) if > 0, ``THEIRS`` (1) if < 0,
+  ``EQUAL`` (0) if 0.  A robot is in a cell when its centre is.
+- state index = ``(cell * 3 + closest) * 3 + dominance``, in ``0 .. rows*cols*9 - 1``.
+
+Everything is ``@njit``; only numpy and numba are needed.
+"""
+
+from __future__ import annotations
+
+import math
+
+from numba import njit
+
+ME, TEAMMATE, OPPONENT = 0, 1, 2
+EQUAL, THEIRS, OURS = 0, 1, 2
+CLOSEST_NAMES = ("me", "teammate", "opponent")
+DOMINANCE_NAMES = ("equal", "theirs", "ours")
+
+
+@njit(cache=True)
+def cell_of(x, y, half_length, half_width, rows, cols):
+    """The grid cell of the own-frame point (x, y)."""
+    c = int(math.floor((x + half_length) / (2.0 * half_length) * cols))
+    r = int(math.floor((y + half_width) / (2.0 * half_width) * rows))
+    c = min(max(c, 0), cols - 1)
+    r = min(max(r, 0), rows - 1)
+    return r * cols + c
+
+
+@njit(cache=True)
+def closest_code(d_me, d_mate, d_opp):
+    """ME / TEAMMATE / OPPONENT from the distances to the ball (use inf for nobody)."""
+    if d_me <= d_mate and d_me <= d_opp:
+        return ME
+    if d_mate <= d_opp:
+        return TEAMMATE
+    return OPPONENT
+
+
+@njit(cache=True)
+def dominance_code(n_ours, n_theirs):
+    """OURS (2) / THEIRS (1) / EQUAL (0) from the head counts in the ball's cell."""
+    d = n_ours - n_theirs
+    if d > 0:
+        return OURS
+    if d < 0:
+        return THEIRS
+    return EQUAL
+
+
+@njit(cache=True)
+def encode(cell, closest, dominance):
+    return (cell * 3 + closest) * 3 + dominance
+
+
+@njit(cache=True)
+def decode(index):
+    """(cell, closest, dominance) of a state index."""
+    return index // 9, (index // 3) % 3, index % 3
+
+
+@njit(cache=True)
+def state_of(bx, by, team, n_team, me, see_others, opps, n_opps, half_length, half_width,
+             rows, cols):
+    """The state index of robot ``me`` of a team, everything in the team's own frame.
+
+    team: float64[>=n_team, >=2] positions (x, y) of the team's robots, the robot itself
+    at row ``me``; opps: float64[>=n_opps, >=2] positions of the opponents.  With
+    ``see_others`` False (the first tick of a game, when robots see nobody) only the
+    robot itself and the ball count.
+    """
+    cell = cell_of(bx, by, half_length, half_width, rows, cols)
+    mx = team[me, 0]
+    my = team[me, 1]
+    d_me = math.hypot(mx - bx, my - by)
+    ours = 1 if cell_of(mx, my, half_length, half_width, rows, cols) == cell else 0
+    d_mate = math.inf
+    d_opp = math.inf
+    theirs = 0
+    if see_others:
+        for i in range(n_team):
+            if i == me:
+                continue
+            d = math.hypot(team[i, 0] - bx, team[i, 1] - by)
+            d_mate = min(d_mate, d)
+            if cell_of(team[i, 0], team[i, 1], half_length, half_width, rows, cols) == cell:
+                ours += 1
+        for i in range(n_opps):
+            d = math.hypot(opps[i, 0] - bx, opps[i, 1] - by)
+            d_opp = min(d_opp, d)
+            if cell_of(opps[i, 0], opps[i, 1], half_length, half_width, rows, cols) == cell:
+                theirs += 1
+    return encode(cell, closest_code(d_me, d_mate, d_opp), dominance_code(ours, theirs))
+
+
+def n_states(rows: int, cols: int) -> int:
+    return rows * cols * 9
+
+
+def cell_name(cell: int, cols: int) -> str:
+    return f"cell{cell}(r{cell // cols},c{cell % cols})"
+
+
+def state_names(rows: int, cols: int) -> list[str]:
+    """Readable names, e.g. ``cell4(r1,c1)/me/ours``, in state-index order."""
+    out = []
+    for s in range(n_states(rows, cols)):
+        cell, cl, dom = s // 9, (s // 3) % 3, s % 3
+        out.append(f"{cell_name(cell, cols)}/{CLOSEST_NAMES[cl]}/{DOMINANCE_NAMES[dom]}")
+    return out
