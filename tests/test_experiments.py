@@ -188,7 +188,7 @@ def test_sweep_end_to_end(tmp_path, capsys):
 
 
 def test_ray_executor_matches_local(tmp_path):
-    ray = pytest.importorskip("ray", reason="Ray is an optional extra: pip install 'antsoccer[ray]'")
+    ray = pytest.importorskip("ray", reason="Ray is optional: pip install 'antsoccer[ray]'")
     from antsoccer.experiments.runner import RayExecutor
 
     units = [("paper", s, TINY) for s in range(2)]

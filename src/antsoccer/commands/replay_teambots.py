@@ -74,8 +74,9 @@ def run(args) -> int:
             out["teams"] = [west, east]
         print_json(out)
         return 0
-    print(f"{report.log}: {report.ticks_compared} ticks compared; {_verdict(report.first_divergent_tick)}"
-          f"; max position error {report.max_position_error:.3g} m; "
+    print(f"{report.log}: {report.ticks_compared} ticks compared; "
+          f"{_verdict(report.first_divergent_tick)}; "
+          f"max position error {report.max_position_error:.3g} m; "
           f"final score {report.final_score[0]}-{report.final_score[1]} "
           f"(logged {report.logged_final_score[0]}-{report.logged_final_score[1]})")
     return 0

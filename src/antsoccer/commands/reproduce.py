@@ -17,11 +17,11 @@ HELP = ("the paper's experiment: empty field -> NullTeam -> BrianTeam -> MarketT
 
 def add_arguments(p) -> None:
     p.add_argument("--quick", action="store_true",
-                   help="a smaller run (4 seeds x 100 games per stage) with every output")
+                   help="a smaller run (4 seeds x 150 games per stage) with every output")
     p.add_argument("--seeds", type=positive_int, default=None,
                    help="independent seeds (default 8; 4 with --quick)")
     p.add_argument("--games", type=positive_int, default=None, metavar="N",
-                   help="games per stage (default 300, the paper's; 100 with --quick)")
+                   help="games per stage (default 300, the paper's; 150 with --quick)")
     p.add_argument("--length", type=positive_float, default=120.0, metavar="SECONDS",
                    help="game length (default 120, the paper's)")
     p.add_argument("--opponents", default=",".join(o for o, _ in PAPER_STAGES),

@@ -1,1 +1,2 @@
-"""Experiments built on games: the MarketTeam tuner (:mod:`antsoccer.experiments.ga`)."""
+"""Experiments built on games: curriculum, sweeps, store, figures, and the MarketTeam tuner
+(:mod:`antsoccer.experiments.ga`)."""

@@ -37,7 +37,7 @@ def figure5(rows: list[dict], stages, out_dir: Path, every: int = 10) -> list[Pa
     n = len(stages)
     fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 3.6), sharey=True, squeeze=False)
     letters = "abcdefghijklmnop"
-    for s, (opponent, games) in enumerate(stages):
+    for s, (opponent, _games) in enumerate(stages):
         ax = axes[0, s]
         curves = [block_means(column(g, "score_rate"), every)
                   for (seed, st), g in sorted(groups.items()) if st == s]

@@ -36,7 +36,7 @@ class ReproduceConfig:
 
     @classmethod
     def quick(cls, seeds: int | None = None) -> ReproduceConfig:
-        return cls(seeds=seeds or 4, games_per_stage=100)
+        return cls(seeds=seeds or 4, games_per_stage=150)
 
     def unit_spec(self) -> UnitSpec:
         from antsoccer.learning.config import LearnerConfig
@@ -116,8 +116,16 @@ def write_outputs(store: ResultsStore, out: Path, cfg: ReproduceConfig, wall: fl
     return summary
 
 
-def _claim(ok: bool | None) -> str:
-    return "yes" if ok else ("no" if ok is not None else "n/a")
+def _verdict(iv: A.Interval, sign: int = +1) -> str:
+    """'yes' if the interval lies on the claimed side of zero, 'no' if on the other,
+    'not resolved' if it contains zero (or there is a single seed)."""
+    if iv.n < 2 or iv.low != iv.low:  # NaN: no interval
+        return "not resolved (one seed)"
+    if (iv.low > 0) if sign > 0 else (iv.high < 0):
+        return "yes"
+    if (iv.high < 0) if sign > 0 else (iv.low > 0):
+        return "no"
+    return "not resolved"
 
 
 def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, executor) -> str:
@@ -135,32 +143,32 @@ def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, exec
     L.append("## The paper's claims beside our measurements\n")
     L.append("| stage | claim | measured | holds? |")
     L.append("|---|---|---|---|")
-    for s, st in enumerate(stages):
+    for s in range(len(stages)):
         if not stats[s]:
             continue
         x = stats[s]
         opp = x["opponent"]
         slope = x["slope_per_100_games"]
         L.append(f"| ({'abcd'[s] if s < 4 else s}) {opp} | score-rate trends upwards | slope "
-                 f"{slope.text()} per 100 games | {_claim(slope.low > 0 if slope.n > 1 else None)}"
+                 f"{slope.text()} per 100 games | {_verdict(slope)}"
                  " |")
         d = x["last_minus_first"]
         L.append(f"| | last {x['head']} games better than first {x['head']} | "
                  f"{x['first'].text()} -> {x['last'].text()} (difference {d.text()}) | "
-                 f"{_claim(d.low > 0 if d.n > 1 else None)} |")
+                 f"{_verdict(d)} |")
         if opp == "market":
             ga = x["goals_against_slope_per_100"]
             L.append(f"| | mostly negative or zero score-rate | mean {x['mean_score_rate'].text()}"
-                     f" | {_claim(x['mean_score_rate'].mean <= 0.5)} |")
+                     f" | {'yes' if x['mean_score_rate'].mean <= 0 else 'no'} |")
             L.append(f"| | fewer goals received as training goes on | goals against per game "
                      f"{x['goals_against_first'].text('{:.2f}')} -> "
                      f"{x['goals_against_last'].text('{:.2f}')}; slope {ga.text()} per 100 games"
-                     f" | {_claim(ga.high < 0 if ga.n > 1 else None)} |")
+                     f" | {_verdict(ga, -1)} |")
     L.append("")
     L.append("## Goals per game, first and last games of each stage\n")
     L.append("| stage | goals for (first -> last) | goals against (first -> last) |")
     L.append("|---|---|---|")
-    for s, st in enumerate(stages):
+    for s in range(len(stages)):
         if stats[s]:
             x = stats[s]
             L.append(f"| {x['opponent']} | {x['goals_for_first'].text('{:.2f}')} -> "
@@ -179,7 +187,7 @@ def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, exec
         if c:
             L.append(f"| {c['opponent']} | {c['carried'].text()} | {c['fresh'].text()} | "
                      f"{c['difference'].text()} | "
-                     f"{_claim(c['difference'].low > 0 if c['difference'].n > 1 else None)} |")
+                     f"{_verdict(c['difference'])} |")
     L.append("")
     L.append("## Action mix\n")
     L.append("Share of the field players' decisions per action, by stage:\n")

@@ -88,6 +88,10 @@ class ResultsStore:
         self._lock = _lock_directory(self.path.parent)
         try:
             self.db = sqlite3.connect(self.path, timeout=2.0, isolation_level=None)
+            # WAL with normal syncing: a transaction per game stays cheap, and a crash can
+            # lose at most the last games, which a resumed run plays again identically
+            self.db.execute("PRAGMA journal_mode=WAL")
+            self.db.execute("PRAGMA synchronous=NORMAL")
             self.db.executescript(SCHEMA)
             meta = dict(self.db.execute("SELECT key, value FROM meta"))
         except sqlite3.OperationalError as exc:
