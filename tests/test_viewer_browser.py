@@ -75,6 +75,11 @@ def open_page(browser, url):
     return page, errors
 
 
+# The context routes every request through Python (only our own server may be reached), and
+# a sync Playwright route handler runs only while the test is inside a Playwright call: so
+# the tests wait with page.wait_for_timeout, never time.sleep, or the page's requests stall.
+
+
 def tick(page) -> int:
     return int(page.get_attribute("body", "data-tick"))
 
@@ -132,7 +137,7 @@ def test_recording_page(browser, tmp_path):
         page.keyboard.press("Space")
         page.wait_for_selector("body[data-playing='0']")
         t1 = tick(page)
-        time.sleep(0.3)
+        page.wait_for_timeout(300)
         assert tick(page) == t1
         # single steps, forward and back; a second with Shift
         page.keyboard.press("ArrowRight")
@@ -173,12 +178,12 @@ def test_recording_page(browser, tmp_path):
         page.keyboard.press("1")
         page.wait_for_function("() => document.body.dataset.overlays.split(',').includes('grid')")
         assert page.is_checked("[data-overlay=grid]")
-        time.sleep(0.2)
+        page.wait_for_timeout(200)
         with_grid = field_image(page)
         assert np.any(with_grid != before, axis=-1).mean() > 0.02
         page.click("[data-overlay=vectors]")
         page.wait_for_function("() => document.body.dataset.overlays.includes('vectors')")
-        time.sleep(0.2)
+        page.wait_for_timeout(200)
         vec = field_image(page)
         assert share(vec, (255, 255, 120), 10) > share(with_grid, (255, 255, 120), 10)
         assert page.is_visible("#heat-panel") and page.is_visible("#robots-panel")
@@ -227,12 +232,12 @@ def test_live_page(browser, tmp_path):
         page.wait_for_selector("body[data-playing='0']")
         deadline = time.monotonic() + 30
         while server_state(server)["playing"] and time.monotonic() < deadline:
-            time.sleep(0.05)
+            page.wait_for_timeout(50)
         st = server_state(server)
         assert not st["playing"]
         page.wait_for_function(f"() => +document.body.dataset.avail === {st['tick']}")
         t1 = wait_tick(page, "==", st['tick'] - 1)  # the latest frame
-        time.sleep(0.3)
+        page.wait_for_timeout(300)
         assert tick(page) == t1 and server_state(server)["tick"] == st["tick"]
         # a step at the latest frame asks the server for one more tick
         page.keyboard.press("ArrowRight")
@@ -250,7 +255,7 @@ def test_live_page(browser, tmp_path):
         page.wait_for_function("() => document.body.dataset.speed === '8'")
         deadline = time.monotonic() + 30
         while server_state(server)["speed"] != 8.0 and time.monotonic() < deadline:
-            time.sleep(0.05)
+            page.wait_for_timeout(50)
         assert server_state(server)["speed"] == 8.0
         # overlays on a live game
         for key, name in (("1", "grid"), ("3", "vectors")):
@@ -269,7 +274,7 @@ def test_live_page(browser, tmp_path):
         page.keyboard.press("r")
         deadline = time.monotonic() + 60
         while server_state(server)["game"] == game and time.monotonic() < deadline:
-            time.sleep(0.05)
+            page.wait_for_timeout(50)
         assert server_state(server)["game"] == game + 1
         assert wait_tick(page, "<", before) < before
         assert not errors, errors

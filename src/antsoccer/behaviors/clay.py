@@ -26,8 +26,18 @@ from __future__ import annotations
 import numpy as np
 from numba.extending import register_jitable
 
-from antsoccer.sim.fdlibm import sincos
-from antsoccer.sim.vec import PI, best_turn, clip_rad, sett, vadd, vec
+from antsoccer.sim.fdlibm import atan2, sincos
+from antsoccer.sim.vec import (
+    PI,
+    best_turn,
+    clip_rad,
+    normalize_rad,
+    setr_xy,
+    sett,
+    vadd,
+    vec,
+    vlen,
+)
 
 #: TeamBots ``Units.HUGE``: the float literal 99999999999999f, widened to double.
 HUGE = float(np.float32(99999999999999.0))
@@ -197,3 +207,74 @@ def weighted_sum2(w0, v0, w1, v1):
 def weighted_sum3(w0, v0, w1, v1, w2, v2):
     """``v_StaticWeightedSum_va`` of three schemas."""
     return rebuild(weighted_add(weighted_add(weighted_add(ZERO, w0, v0), w1, v1), w2, v2))
+
+
+# -- lean variants for hot team code -----------------------------------------------------
+# The same results as the functions above, bit for bit, with the atan2/sincos calls whose
+# results are never read left out.  Two facts make the omissions exact:
+# - an accumulator that starts at ZERO never holds a -0.0 component (x + y is -0.0 only
+#   when both are), so adding a term of length 0, whose components are +-0.0, changes
+#   nothing: not its components, nor its length, nor (re-derived or kept) its angle;
+# - an intermediate sum's angle is never read when the sum is rebuilt afterwards.
+
+#: ``rebuild(ZERO)``: the zero vector with angle atan2(0, 0).
+REBUILT_ZERO = rebuild(ZERO)
+
+
+@register_jitable
+def avoid_lean(obs, n, sphere, safety):
+    """:func:`avoid` of rows built from their components (angle = atan2(y, x), as surface
+    vectors are), whose column 3 may be unset: angles are computed only for the
+    obstacles inside ``sphere``; those beyond it add zero-length terms (see above)."""
+    ax = 0.0
+    ay = 0.0
+    max_mag = 0.0
+    for i in range(n):
+        r = obs[i, 2]
+        if r < safety:
+            m = -1.0 * HUGE
+        elif r < sphere:
+            m = -1.0 * (sphere - r) / (sphere - safety)
+        else:
+            continue  # m = 0: a zero-length term
+        s, c = sincos(atan2(obs[i, 1], obs[i, 0]))  # jsetr(o, m): m*cos t, m*sin t
+        if abs(m) > max_mag:
+            max_mag = abs(m)
+        ax = ax + m * c
+        ay = ay + m * s
+    if vlen(ax, ay) > 1.0:  # the sum's angle, re-derived by the last vadd (its r > 0)
+        ax, ay = setr_xy(atan2(ay, ax), max_mag)
+    return vec(ax, ay)
+
+
+@register_jitable
+def swirl_vv_lean(o, ref_t, sphere, safety):
+    """:func:`swirl_vv` of obstacle o for a reference of angle ref_t, with one sincos
+    instead of two (sett's components are replaced by jsetr's) and none for a zero
+    result (0.0 + -0.0 = +0.0, so any zero-length swirl rebuilds to REBUILT_ZERO)."""
+    delta = -best_turn(ref_t, o[3])
+    if not abs(delta) < PI / 2:
+        return REBUILT_ZERO
+    ang = normalize_rad(o[3] - PI / 2) if delta < 0.0 else normalize_rad(o[3] + PI / 2)
+    r = o[2]  # sett keeps the length
+    if r < safety:
+        m = 1.0
+    elif r < sphere:
+        m = (sphere - r) / (sphere - safety)
+    else:
+        m = 0.0
+    if m == 0.0:
+        return REBUILT_ZERO
+    x, y = setr_xy(ang, m)
+    return vec(0.0 + x, 0.0 + y)  # rebuild(vadd(ZERO, s))
+
+
+@register_jitable
+def weighted_add_xy(ax, ay, w, v):
+    """The components of :func:`weighted_add` (acc, w, v) for acc = (ax, ay) started at
+    ZERO; a term of length 0 is skipped (see above; v's angle is finite)."""
+    m = v[2] * w
+    if m == 0.0:
+        return ax, ay
+    x, y = setr_xy(v[3], m)  # jsetr: m*cos t, m*sin t for either sign of m
+    return ax + x, ay + y

@@ -17,11 +17,17 @@ import math
 
 from numba import njit
 
+from antsoccer.sim.fdlibm import atan2
 from antsoccer.sim.physics import can_kick as _can_kick
 from antsoccer.sim.state import BX, BY, HT, I_JUST_SCORED, I_LAST_TOUCH, I_TICK, RX, RY
-from antsoccer.sim.vec import PI, clip_rad, setr, vec
+from antsoccer.sim.vec import PI, clip_rad, setr, setr_xy, vec, vlen
 
 SURFACE_RANGE = 4.0  # m: robots farther than this are not seen (never on the standard field)
+#: m: a bound, with a wide safety factor, on how far any sensed vector (computed through
+#: sqrt, atan2, sin and cos, each within an ulp or two) lies from the exact geometry on a
+#: field of a few metres (its errors are below 1e-13 m).  Shortcuts that skip the exact
+#: computation for a robot provably out of some range keep this margin.
+SENSE_SLACK = 1e-9
 
 
 @njit(cache=True)
@@ -87,6 +93,20 @@ def ego_their_goal(st, ph, k):
 
 
 @njit(cache=True)
+def ego_our_goal_xy(st, ph, k):
+    """The components of :func:`ego_our_goal` (no atan2)."""
+    gx = -ph.half_length if k < ph.n_west else ph.half_length
+    return gx - st.robots[k, RX], 0.0 - st.robots[k, RY]
+
+
+@njit(cache=True)
+def ego_their_goal_xy(st, ph, k):
+    """The components of :func:`ego_their_goal` (no atan2)."""
+    gx = ph.half_length if k < ph.n_west else -ph.half_length
+    return gx - st.robots[k, RX], 0.0 - st.robots[k, RY]
+
+
+@njit(cache=True)
 def surface_vector(st, ph, k, j):
     """Vector from robot k to the point of robot j's disc nearest to k (length >= 0)."""
     r = st.robots
@@ -126,6 +146,131 @@ def sense_robots(st, ph, k, mates, opps):
             opps[n_o, 3] = v[3]
             n_o += 1
     return n_m, n_o
+
+
+@njit(cache=True)
+def surface_from_offset(dx, dy, R):
+    """(x, y, r) of the surface vector of a robot of radius R whose centre is at offset
+    (dx, dy), as :func:`surface_vector` computes it, without its angle (one atan2 fewer)."""
+    d = vec(dx, dy)
+    x, y = setr_xy(d[3], 0.0 if d[2] < R else d[2] - R)  # setr with a length >= 0
+    return x, y, vlen(x, y)
+
+
+@njit(cache=True)
+def approx_surface(dx, dy, d, R):
+    """(x, y) within SENSE_SLACK of :func:`surface_from_offset` (dx, dy, R), without trig:
+    the offset shortened by R (to zero when d = vlen(dx, dy) < R, the same rule)."""
+    if d < R:
+        return 0.0, 0.0
+    f = (d - R) / d
+    return dx * f, dy * f
+
+
+@njit(cache=True)
+def surface_xyr(st, ph, k, j):
+    """(x, y, r) of :func:`surface_vector` (k, j) without its angle (one atan2 fewer)."""
+    r = st.robots
+    return surface_from_offset(r[j, RX] - r[k, RX], r[j, RY] - r[k, RY], ph.robot_radius)
+
+
+@njit(cache=True)
+def surface_angle(rows, i):
+    """The angle :func:`surface_vector` gives row i of a list filled without angles."""
+    return atan2(rows[i, 1], rows[i, 0])
+
+
+@njit(cache=True)
+def sense_side(st, ph, k, side, out, with_angle):
+    """One list of :func:`sense_robots`: the surface vectors from robot k to the robots of
+    `side` (k skipped), in the same order, with the same range rule and the same empty
+    first call; returns the count.  With ``with_angle`` False column 3 is left unset
+    (read it with :func:`surface_angle` where needed)."""
+    if st.ints[I_TICK] == 0:
+        return 0
+    first, stop = team_range(ph, side)
+    n = 0
+    for j in range(first, stop):
+        if j == k:
+            continue
+        x, y, rr = surface_xyr(st, ph, k, j)
+        if rr >= SURFACE_RANGE:
+            continue
+        out[n, 0] = x
+        out[n, 1] = y
+        out[n, 2] = rr
+        if with_angle:
+            out[n, 3] = atan2(y, x)
+        n += 1
+    return n
+
+
+@njit(cache=True)
+def sense_side_offsets(st, ph, k, side, out):
+    """The robots :func:`sense_side` lists, in its order, as rows (dx, dy, |d|, nan) of
+    offsets to their *centres* (two subtractions and a sqrt each), for teams that need the
+    exact surface vectors (:func:`surface_from_offset` of dx, dy) of only a few of them.
+
+    Every sensed vector lies within SENSE_SLACK of the exact geometry (its rounding
+    errors are below 1e-13 m), so the range rule needs the exact surface length only for
+    robots within SENSE_SLACK of the range (never on the standard field).
+    """
+    if st.ints[I_TICK] == 0:
+        return 0
+    first, stop = team_range(ph, side)
+    r = st.robots
+    R = ph.robot_radius
+    n = 0
+    for j in range(first, stop):
+        if j == k:
+            continue
+        dx = r[j, RX] - r[k, RX]
+        dy = r[j, RY] - r[k, RY]
+        d = vlen(dx, dy)
+        # only a borderline robot needs the exact rule
+        if not d < SURFACE_RANGE + R - SENSE_SLACK and (
+                surface_from_offset(dx, dy, R)[2] >= SURFACE_RANGE):
+            continue
+        out[n, 0] = dx
+        out[n, 1] = dy
+        out[n, 2] = d
+        out[n, 3] = math.nan
+        n += 1
+    return n
+
+
+@njit(cache=True)
+def nearest_surface_within(rows, n, R, limit):
+    """(found, x, y): the surface vector nearest robot k (the first of equals) among rows
+    of centre offsets (from :func:`sense_side_offsets`, robots of radius R), if its length
+    is below limit.  As a scan of the full surface vectors from any longer sentinel, but
+    only robots whose surface may be nearer than limit (its length is within SENSE_SLACK
+    of max(d - R, 0)) get their exact surface vector: the others are farther than any
+    robot that passes, or than limit."""
+    best_r = math.inf
+    bx = 0.0
+    by = 0.0
+    for i in range(n):
+        if rows[i, 2] - R >= limit + SENSE_SLACK:
+            continue
+        x, y, r = surface_from_offset(rows[i, 0], rows[i, 1], R)
+        if r < best_r:
+            best_r = r
+            bx = x
+            by = y
+    return best_r < limit, bx, by
+
+
+@njit(cache=True)
+def sense_mates(st, ph, k, mates, with_angle):
+    """The teammates list of :func:`sense_robots` alone (see :func:`sense_side`)."""
+    return sense_side(st, ph, k, side_of(ph, k), mates, with_angle)
+
+
+@njit(cache=True)
+def sense_opponents(st, ph, k, opps, with_angle):
+    """The opponents list of :func:`sense_robots` alone (see :func:`sense_side`)."""
+    return sense_side(st, ph, k, 1 - side_of(ph, k), opps, with_angle)
 
 
 @njit(cache=True)

@@ -136,3 +136,37 @@ def unit(a):
 def rotate_pi(a):
     """"Rotate by pi" as the original does it: ``sett(t + pi)``."""
     return sett(a, a[3] + PI)
+
+
+# -- lean helpers for hot team code ------------------------------------------------------
+# The functions above re-derive a vector's angle by atan2 after every change, as TeamBots
+# does.  Where a team provably never reads an angle, it may use these instead: they give
+# the same components and lengths (the same float operations in the same order) and leave
+# the angle out, or compute it only when asked.
+
+
+@register_jitable
+def vlen(x, y):
+    """The length every function above gives the vector (x, y) (``vec``'s r)."""
+    return math.sqrt(x * x + y * y)
+
+
+@register_jitable
+def vangle(x, y, r, old_t):
+    """The angle ``vadd``/``vsub``/``setx``/``sety`` give (x, y) of length r = vlen(x, y):
+    atan2, or the kept old angle when r == 0.  For a lazy old angle write
+    ``atan2(y, x) if r > 0.0 else <old angle>`` instead."""
+    return atan2(y, x) if r > 0.0 else old_t
+
+
+@register_jitable
+def setr_xy(t, m):
+    """Components of ``setr(a, m)`` for a of angle t (both branches give m*cos t, m*sin t)."""
+    s, c = sincos(t)
+    return m * c, m * s
+
+
+@register_jitable
+def sett_t(ang):
+    """Angle of ``sett(a, ang)`` (its only part that depends on nothing but ang)."""
+    return normalize_rad(ang)

@@ -30,17 +30,31 @@ import numpy as np
 from numba import njit
 from numba.extending import register_jitable
 
-from antsoccer.sim.fdlibm import _from_bits, _from_words, _high_word, _low_word, cos, sin, sincos
+from antsoccer.sim.fdlibm import (
+    _from_bits,
+    _from_words,
+    _high_word,
+    _low_word,
+    atan2,
+    cos,
+    sin,
+    sincos,
+)
 from antsoccer.sim.sensing import (
+    SENSE_SLACK,
     can_kick,
     ego_ball,
     ego_their_goal,
     position,
-    sense_robots,
+    sense_mates,
+    sense_opponents,
+    sense_side_offsets,
+    side_of,
+    surface_from_offset,
     team_range,
 )
 from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED
-from antsoccer.sim.vec import PI, setr, sett, vadd, vec, vsub
+from antsoccer.sim.vec import PI, normalize_rad, setr, setr_xy, vlen
 
 FIELD_WIDTH = 1.525
 FIELD_LENGTH = 2.74
@@ -167,6 +181,20 @@ def obscures(left, right, a):
 
 
 @register_jitable
+def _bound(p, d, t, near):
+    """Angle of one bound of ``new Obstacle``: vec(d cos t, d sin t), plus p unless near
+    (the sum's old angle being vec's, computed only if the sum is zero)."""
+    s, c = sincos(t)
+    x1 = d * c
+    y1 = d * s
+    if near:
+        return atan2(y1, x1)
+    x = x1 + p[0]
+    y = y1 + p[1]
+    return atan2(y, x) if vlen(x, y) > 0.0 else atan2(y1, x1)
+
+
+@register_jitable
 def make_obstacle(g, p):
     """(left, right) of the obstacle at centre vector p for target g (``new Obstacle``)."""
     cp = cross(g, p)
@@ -177,21 +205,15 @@ def make_obstacle(g, p):
         t = p[3] - WIDE if near else t - PI / 2.0
     else:
         t = p[3] + WIDE if near else t + PI / 2.0
-    s, c = sincos(t)
-    v1 = vec(d * c, d * s)
-    if not near:
-        v1 = vadd(v1, p)
+    a1 = _bound(p, d, t, near)
     if near:
         t = p[3] + WIDE if cp >= 0.0 else p[3] - WIDE
     else:
         t = g[3] + PI
-    s, c = sincos(t)
-    v2 = vec(d * c, d * s)
-    if not near:
-        v2 = vadd(v2, p)
+    a2 = _bound(p, d, t, near)
     if cp >= 0.0:
-        return v2[3], v1[3]
-    return v1[3], v2[3]
+        return a2, a1
+    return a1, a2
 
 
 @register_jitable
@@ -265,8 +287,13 @@ def list_add(lefts, rights, lst, n, o):
 
 
 @register_jitable
-def free_direction(goal, rng, mates, n_m, opps, n_o, fmem, imem):
-    """``getFreeDirection(goal, range)``: an angle in (-pi, pi] (or goal's bearing)."""
+def free_direction_c(goal, rng, mates, n_m, opps, n_o, fmem, imem, surface_r):
+    """``getFreeDirection(goal, range)`` over *centre* vectors (:func:`centre` of each
+    surface vector, as :func:`centres` leaves them): an angle in (-pi, pi] (or goal's).
+
+    Rows may also be centre offsets (from ``sense_side_offsets``, robots of radius
+    surface_r): each is replaced by its exact centre vector the first time a call cannot
+    rule it out as an obstacle."""
     pool = fmem.shape[0] // 2
     lefts = fmem[:pool]
     rights = fmem[pool : 2 * pool]
@@ -274,21 +301,31 @@ def free_direction(goal, rng, mates, n_m, opps, n_o, fmem, imem):
     n = 0
     for kk in range(2):
         cnt = n_o if kk == 0 else n_m
+        rows = opps if kk == 0 else mates
         for i in range(cnt):
-            if kk == 0:
-                s = (opps[i, 0], opps[i, 1], opps[i, 2], opps[i, 3])
-            else:
-                s = (mates[i, 0], mates[i, 1], mates[i, 2], mates[i, 3])
-            p = centre(s)
-            diff = vsub(goal, p)
-            near = p[2] < NEAR
-            if (near or (p[2] < rng and p[2] < goal[2] + R and diff[2] < goal[2])) and (
-                    n_pool < pool):
-                    lf, rt = make_obstacle(goal, p)
-                    lefts[n_pool] = lf
-                    rights[n_pool] = rt
-                    n = list_add(lefts, rights, imem, n, n_pool)
-                    n_pool += 1
+            if math.isnan(rows[i, 3]):  # an offset row (see sense_side_offsets)
+                d = rows[i, 2]
+                # its centre is within SENSE_SLACK of (dx, dy): provably no obstacle?
+                if d >= NEAR + SENSE_SLACK and (
+                        d >= rng + SENSE_SLACK or d >= goal[2] + R + SENSE_SLACK
+                        or vlen(goal[0] - rows[i, 0], goal[1] - rows[i, 1])
+                        >= goal[2] + SENSE_SLACK):
+                    continue
+                x, y, cr, ct = centre_of_offset(rows[i, 0], rows[i, 1], surface_r)
+                rows[i, 0] = x
+                rows[i, 1] = y
+                rows[i, 2] = cr
+                rows[i, 3] = ct
+            pr = rows[i, 2]
+            # the original's test, reordered (all pure); diff = vsub(goal, p), length only
+            if n_pool < pool and (pr < NEAR or (
+                    pr < rng and pr < goal[2] + R
+                    and vlen(goal[0] - rows[i, 0], goal[1] - rows[i, 1]) < goal[2])):
+                lf, rt = make_obstacle(goal, (rows[i, 0], rows[i, 1], pr, rows[i, 3]))
+                lefts[n_pool] = lf
+                rights[n_pool] = rt
+                n = list_add(lefts, rights, imem, n, n_pool)
+                n_pool += 1
     d = goal[3]
     if n > 0:
         first = imem[0]
@@ -300,40 +337,64 @@ def free_direction(goal, rng, mates, n_m, opps, n_o, fmem, imem):
     return d
 
 
+def free_direction(goal, rng, mates, n_m, opps, n_o, fmem, imem):
+    """``getFreeDirection(goal, range)`` over surface vectors (plain Python: it copies
+    them to centre vectors and calls :func:`free_direction_c`)."""
+    mc = np.array([centre(tuple(mates[i])) for i in range(n_m)] or [(0.0,) * 4])
+    oc = np.array([centre(tuple(opps[i])) for i in range(n_o)] or [(0.0,) * 4])
+    return free_direction_c(goal, rng, mc, n_m, oc, n_o, fmem, imem, R)
+
+
 @register_jitable
 def kick_position(b, target):
     """``getKickPosition``: ego spot R/sqrt2 beyond the ball from target, turned to be
-    perpendicular to my line of sight when it lies on the far side of the ball."""
-    v = vsub(target, b)
-    alpha = v[3] + PI
+    perpendicular to my line of sight when it lies on the far side of the ball.
+
+    Angles re-derived by the original but never read are skipped (v's own angle is only
+    read when v is turned, or as the kept angle of a zero sum)."""
+    x = target[0] - b[0]  # vsub(target, b)
+    y = target[1] - b[1]
+    alpha = (atan2(y, x) if vlen(x, y) > 0.0 else target[3]) + PI
     s, c = sincos(alpha)
-    v = vec(KICK_OFFSET * c, KICK_OFFSET * s)
-    alpha = ang_v(b, v)
-    if alpha < PI / 2.0:
-        if cross(b, v) > 0.0:
-            v = sett(v, v[3] + (PI / 2.0 - alpha))
-        else:
-            v = sett(v, v[3] - (PI / 2.0 - alpha))
-    return vadd(v, b)
+    x = KICK_OFFSET * c  # v = vec(...)
+    y = KICK_OFFSET * s
+    r = vlen(x, y)
+    alpha = ang_v(b, (x, y, r))
+    turned = alpha < PI / 2.0
+    t = 0.0
+    if turned:
+        t = atan2(y, x)
+        t = normalize_rad(t + (PI / 2.0 - alpha) if cross(b, (x, y)) > 0.0
+                          else t - (PI / 2.0 - alpha))
+        s, c = sincos(t)  # sett: length kept
+        x = r * c
+        y = r * s
+    ox = x + b[0]  # vadd(v, b)
+    oy = y + b[1]
+    orr = vlen(ox, oy)
+    if orr > 0.0:
+        return (ox, oy, orr, atan2(oy, ox))
+    return (ox, oy, orr, t if turned else atan2(y, x))
 
 
 @register_jitable
 def is_closest_to_ball(b, mates, n_m, west):
+    """Over teammate *centre* vectors (see :func:`centres`)."""
     for i in range(n_m):
-        c = centre((mates[i, 0], mates[i, 1], mates[i, 2], mates[i, 3]))
-        diff = vsub(b, c)
-        if is_behind(west, c[0], b[0]) and is_behind(west, b[0], 0.0) and diff[2] < RANGE:
+        cx = mates[i, 0]
+        dr = vlen(b[0] - cx, b[1] - mates[i, 1])  # vsub(b, c), length only
+        if is_behind(west, cx, b[0]) and is_behind(west, b[0], 0.0) and dr < RANGE:
             return False
-        if b[2] >= RANGE and diff[2] + MARGIN < b[2]:
+        if b[2] >= RANGE and dr + MARGIN < b[2]:
             return False
     return True
 
 
 @register_jitable
-def _spot_filled(mates, n_m, spot):
-    for i in range(n_m):
-        c = centre((mates[i, 0], mates[i, 1], mates[i, 2], mates[i, 3]))
-        if vsub(c, spot)[2] < MARGIN:
+def _spot_filled(mates, n_m, sx, sy):
+    """Is a teammate centre within MARGIN of the spot (sx, sy)?  vsub(c, spot), length only."""
+    for i in range(n_m):  # noqa: SIM110 (numba: no generators)
+        if vlen(mates[i, 0] - sx, mates[i, 1] - sy) < MARGIN:
             return True
     return False
 
@@ -350,63 +411,123 @@ def side_constants(west):
 
 @register_jitable
 def force(px, py, b, mates, n_m, west):
-    """``getForce``: the support robot's force vector (global axes); zero = hold position."""
+    """``getForce`` over teammate centre vectors: (x, y, length) of the support robot's
+    force (global axes); zero = hold position.
+
+    Every step is a vadd onto an accumulator that starts at (0, 0), so no angle of it is
+    read but the final one (computed by the caller, whose test ensures a length > 0)."""
     _, goalie_x, o1x, o1y, o2x, o2y = side_constants(west)
-    pos = vec(px, py)
-    f = vec(0.0, 0.0)
+    fx = 0.0
+    fy = 0.0
     for i in range(n_m):
-        p = centre((mates[i, 0], mates[i, 1], mates[i, 2], mates[i, 3]))
-        p = sett(p, p[3] + PI)
-        p = setr(p, TEAMMATE_G / (p[2] * p[2]))
-        f = vadd(f, p)
+        # p = setr(sett(c, c.t + pi), 1/|c|^2): sett keeps c's length, setr replaces its
+        # components (m > 0), so only the turned angle is needed
+        cr = mates[i, 2]
+        x, y = setr_xy(normalize_rad(mates[i, 3] + PI), TEAMMATE_G / (cr * cr))
+        fx = fx + x
+        fy = fy + y
     r1 = FIELD_WIDTH / 2 - py
     r2 = FIELD_WIDTH / 2 + py
-    f = vadd(f, vec(0.0, WALL_G / (r2 * r2) - WALL_G / (r1 * r1)))
+    fx = fx + 0.0  # vadd(f, vec(0.0, ...))
+    fy = fy + (WALL_G / (r2 * r2) - WALL_G / (r1 * r1))
     r1 = FIELD_LENGTH / 2 - px
     r2 = FIELD_LENGTH / 2 + px
-    f = vadd(f, vec(WALL_G / (r2 * r2) - WALL_G / (r1 * r1), 0.0))
-    gp = vsub(vec(goalie_x, 0.0), pos)
-    w = vsub(b, gp)
-    if is_behind(west, w[0], 0.0):
-        kk = -1.0 if w[1] < 0.0 else 1.0
+    fx = fx + (WALL_G / (r2 * r2) - WALL_G / (r1 * r1))
+    fy = fy + 0.0
+    gpx = goalie_x - px  # gp = vsub(vec(goalie_x, 0.0), pos)
+    gpy = 0.0 - py
+    wx = b[0] - gpx  # w = vsub(b, gp), whose old angle is b's
+    wy = b[1] - gpy
+    if is_behind(west, wx, 0.0):
+        kk = -1.0 if wy < 0.0 else 1.0
     else:
-        kk = sin(w[3])
-    gp = vsub(vec(goalie_x, kk * GOAL_WIDTH / 2), pos)
-    if gp[2] < MARGIN:
-        return vec(0.0, 0.0)
-    if not _spot_filled(mates, n_m, gp):
-        f = vadd(f, setr(gp, GOALIE_G / (gp[2] * gp[2])))
+        kk = sin(atan2(wy, wx) if vlen(wx, wy) > 0.0 else b[3])
+    sy = kk * GOAL_WIDTH / 2
+    gpx = goalie_x - px  # gp = vsub(vec(goalie_x, sy), pos)
+    gpy = sy - py
+    gr = vlen(gpx, gpy)
+    if gr < MARGIN:
+        return 0.0, 0.0, 0.0
+    if not _spot_filled(mates, n_m, gpx, gpy):
+        x, y = setr_xy(atan2(gpy, gpx), GOALIE_G / (gr * gr))  # gr > 0: gp's angle is atan2
+        fx = fx + x
+        fy = fy + y
     for j in range(2):
-        rp = vsub(vec(o1x, o1y) if j == 0 else vec(o2x, o2y), pos)
-        if rp[2] < MARGIN:
-            return vec(0.0, 0.0)
-        if not _spot_filled(mates, n_m, rp):
-            f = vadd(f, setr(rp, GOALIE_G / (rp[2] * rp[2])))
+        rpx = (o1x if j == 0 else o2x) - px  # rp = vsub(vec(spot), pos)
+        rpy = (o1y if j == 0 else o2y) - py
+        rr = vlen(rpx, rpy)
+        if rr < MARGIN:
+            return 0.0, 0.0, 0.0
+        if not _spot_filled(mates, n_m, rpx, rpy):
+            x, y = setr_xy(atan2(rpy, rpx), GOALIE_G / (rr * rr))  # rr > 0, as above
+            fx = fx + x
+            fy = fy + y
         else:
-            f = vadd(f, vec(0.0, 0.0))
-    return f
+            fx = fx + 0.0  # vadd(f, vec(0.0, 0.0))
+            fy = fy + 0.0
+    return fx, fy, vlen(fx, fy)
+
+
+@njit(cache=True)
+def centre_of_offset(dx, dy, surface_r):
+    """:func:`centre` of the surface vector of a robot at centre offset (dx, dy)."""
+    x, y, r = surface_from_offset(dx, dy, surface_r)
+    t = atan2(y, x)  # the surface vector's angle (vec)
+    cx, cy = setr_xy(t, r + R)  # centre = setr(s, |s| + R), R > 0
+    return cx, cy, r + R, t
+
+
+@njit(cache=True)
+def centres(st, ph, k, rows, opponents):
+    """Fill rows with the :func:`centre` of each surface vector of robot k's teammates
+    (or opponents), in :func:`~antsoccer.sim.sensing.sense_robots` order; returns the
+    count.  AIKHomoG reads robots only as centres, so each is computed once per tick."""
+    if opponents:
+        n = sense_opponents(st, ph, k, rows, True)
+    else:
+        n = sense_mates(st, ph, k, rows, True)
+    for i in range(n):
+        x, y = setr_xy(rows[i, 3], rows[i, 2] + R)  # centre = setr(s, |s| + R), R > 0
+        rows[i, 0] = x
+        rows[i, 1] = y
+        rows[i, 2] = rows[i, 2] + R
+    return n
 
 
 @njit(cache=True)
 def decide_one(st, ph, k, west, mates, opps, fmem, imem):
-    """(heading, speed, kick) of robot k."""
+    """(heading, speed, kick) of robot k.
+
+    Opponents are sensed only where freeDirection reads them (as offsets, made exact one
+    by one as it needs them), and pure results that are not read (the kick position of a
+    kicking robot, freeDirection's vector for an unused aim) are not computed."""
     b = ego_ball(st, k)
-    n_m, n_o = sense_robots(st, ph, k, mates, opps)
+    rs = ph.robot_radius
+    n_m = centres(st, ph, k, mates, False)
     if not is_closest_to_ball(b, mates, n_m, west):  # support
         px, py = position(st, k)
-        f = force(px, py, b, mates, n_m, west)
-        if f[2] < FORCE_LIMIT:
+        fx, fy, fr = force(px, py, b, mates, n_m, west)
+        if fr < FORCE_LIMIT:
             return b[3], 0.0, False
-        return free_direction(f, RANGE, mates, n_m, opps, n_o, fmem, imem), 0.5, False
+        n_o = sense_side_offsets(st, ph, k, 1 - side_of(ph, k), opps)
+        f = (fx, fy, fr, atan2(fy, fx))  # fr > 0: the last vadd re-derived the angle
+        return free_direction_c(f, RANGE, mates, n_m, opps, n_o, fmem, imem, rs), 0.5, False
     forward = side_constants(west)[0]
     g = ego_their_goal(st, ph, k)
-    fg = sett(g, free_direction(g, g[2], mates, n_m, opps, n_o, fmem, imem))
-    aim = g if ang_a(fg[3], forward) > PI / 6.0 else fg
-    kp = kick_position(b, aim)
+    n_o = sense_side_offsets(st, ph, k, 1 - side_of(ph, k), opps)
+    fgt = normalize_rad(free_direction_c(g, g[2], mates, n_m, opps, n_o, fmem, imem, rs))
     if not can_kick(st, ph, k):
-        return free_direction(kp, RANGE, mates, n_m, opps, n_o, fmem, imem), 1.0, False
-    if ang_a(fg[3], b[3]) > PI / 12:
-        return -fg[3], 1.0, False  # BUG: the negated angle; no kick
+        if ang_a(fgt, forward) > PI / 6.0:
+            aim = g
+        else:
+            s, c = sincos(fgt)  # fg = sett(g, fgt)
+            aim = (g[2] * c, g[2] * s, g[2], fgt)
+        kp = kick_position(b, aim)
+        return free_direction_c(kp, RANGE, mates, n_m, opps, n_o, fmem, imem, rs), 1.0, False
+    if ang_a(fgt, b[3]) > PI / 12:
+        return -fgt, 1.0, False  # BUG: the negated angle; no kick
+    s, c = sincos(fgt)
+    fg = (g[2] * c, g[2] * s, g[2], fgt)
     return kick_position(b, fg)[3], 1.0, True  # the kick flag is ignored: always kick
 
 

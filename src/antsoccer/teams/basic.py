@@ -13,17 +13,24 @@ backspot "three radii" (it is five).
 
 from numba import njit
 
+from antsoccer.sim.fdlibm import atan2
 from antsoccer.sim.sensing import (
     can_kick,
     ego_ball,
+    ego_ball_xy,
     ego_our_goal,
+    ego_our_goal_xy,
     ego_their_goal,
+    ego_their_goal_xy,
+    nearest_surface_within,
     player_number,
     sense_robots,
+    sense_side_offsets,
+    side_of,
     team_range,
 )
 from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED
-from antsoccer.sim.vec import PI, setr, sett, vadd, vec, vsub
+from antsoccer.sim.vec import PI, setr, setr_xy, sett, sett_t, vadd, vec, vlen, vsub
 
 R = 0.06  # robot radius (abstract_robot.RADIUS)
 
@@ -73,9 +80,52 @@ def _decide_one(st, ph, k, mates, opps):
 
 
 @njit(cache=True)
+def _behind_ball_t(bx, by, tgx, tgy, m):
+    """(x, y, angle) of vadd(setr(vsub(vec(b), tg), m), b) for m > 0 (a spot m behind
+    the ball on the line from their goal through it), with TeamBots' zero-length rule."""
+    qx = bx - tgx
+    qy = by - tgy
+    qt = atan2(qy, qx) if vlen(qx, qy) > 0.0 else atan2(by, bx)  # vec(b)'s angle
+    jx, jy = setr_xy(qt, m)
+    x = jx + bx
+    y = jy + by
+    return x, y, (atan2(y, x) if vlen(x, y) > 0.0 else qt)
+
+
+@njit(cache=True)
+def heading_of(st, ph, k, mates):
+    """:func:`_decide_one`, bit for bit, computing only the angles that are read and
+    sensing teammates only for the robots they can repel (the repulsion, when it acts,
+    replaces the role's vector, so the role is computed only when it does not)."""
+    num = player_number(ph, k)
+    if num > 4:  # no role in the original (teams of more than five): result (0, 0)
+        return 0.0
+    bx, by = ego_ball_xy(st, k)
+    br = vlen(bx, by)
+    tgx, tgy = ego_their_goal_xy(st, ph, k)
+    if num == 3:
+        return _behind_ball_t(bx, by, tgx, tgy, R)[2] if br > 0.3 else atan2(by, bx)
+    n_m = sense_side_offsets(st, ph, k, side_of(ph, k), mates)
+    near, x, y = nearest_surface_within(mates, n_m, ph.robot_radius, 0.3)
+    if near:  # sett(a, a.t + pi)[3] of a = vec(nearest)
+        return sett_t(atan2(y, x) + PI)
+    if br > 0.5:
+        if num == 0:  # setr(g, |g| / 2) keeps g's angle
+            ogx, ogy = ego_our_goal_xy(st, ph, k)
+            return atan2(ogy + by, ogx + bx)
+        x, y, t = _behind_ball_t(bx, by, tgx, tgy, R * 5)
+        if num == 1:
+            return t
+        return atan2(y + 0.7, x) if num == 2 else atan2(y - 0.7, x)
+    if br > (0.1 if num == 0 else 0.3):
+        return _behind_ball_t(bx, by, tgx, tgy, R)[2]
+    return atan2(by, bx)
+
+
+@njit(cache=True)
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     for k in range(first, stop):
-        st.commands[k, C_HEADING] = _decide_one(st, ph, k, mates, opps)
+        st.commands[k, C_HEADING] = heading_of(st, ph, k, mates)
         st.commands[k, C_SPEED] = 1.0
         st.commands[k, C_KICK] = 1.0 if can_kick(st, ph, k) else 0.0

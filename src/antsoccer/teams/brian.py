@@ -17,17 +17,23 @@ every robot is); the attacking-half test is ``x > 0`` for West and ``x <= 0`` fo
 
 from numba import njit
 
+from antsoccer.sim.fdlibm import atan2
 from antsoccer.sim.sensing import (
+    SENSE_SLACK,
+    approx_surface,
     can_kick,
-    ego_ball,
-    ego_our_goal,
-    ego_their_goal,
+    ego_ball_xy,
+    ego_our_goal_xy,
+    ego_their_goal_xy,
+    nearest_surface_within,
     position,
-    sense_robots,
+    sense_side_offsets,
+    side_of,
+    surface_from_offset,
     team_range,
 )
 from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED
-from antsoccer.sim.vec import PI, TWO_PI, sett, vadd, vec, vsub, wrap_pi
+from antsoccer.sim.vec import PI, TWO_PI, sett_t, vadd, vec, vlen, vsub, wrap_pi
 
 ROBOT_RADIUS = 0.06
 BALL_RADIUS = 0.01
@@ -73,74 +79,125 @@ def closest_to(me, p, mates, n_m):
 
 
 @njit(cache=True)
-def heading_and_kick(st, ph, k, mates, opps):
-    """(heading, kick flag) of robot k."""
-    px, py = position(st, k)
-    me = vec(px, py)
-    eb = ego_ball(st, k)
-    ball = vadd(vec(eb[0], eb[1]), me)
-    eog = ego_our_goal(st, ph, k)
-    ourgoal = vadd(vec(eog[0], eog[1]), me)
-    etg = ego_their_goal(st, ph, k)
-    theirgoal = vadd(vec(etg[0], etg[1]), me)
-    n_m, n_o = sense_robots(st, ph, k, mates, opps)
-    west = ourgoal[0] < 0.0
-    east = not west
-    top = vec(theirgoal[0], theirgoal[1] + GOAL_WIDTH / 2)
-    bot = vec(theirgoal[0], theirgoal[1] - GOAL_WIDTH / 2)
+def closest_to_xy(px, py, qx, qy, mates, n_m):
+    """:func:`closest_to` of me = (px, py) and p = (qx, qy), without the angles it never
+    reads: the same components and lengths, in the same order (mates need no column 3)."""
+    my = vlen(px - qx, py - qy)
+    for i in range(n_m):
+        their = vlen((mates[i, 0] + px) - qx, (mates[i, 1] + py) - qy)
+        if their < my - CLOSEST_FUDGE:
+            return False
+    return True
 
-    close = not (vsub(vec(me[0], me[1]), ball)[2] > ROBOT_RADIUS + BALL_RADIUS + CLOSENESS)
-    behind = (ball[0] < me[0]) if east else (ball[0] > me[0])
+
+@njit(cache=True)
+def closest_to_offsets(px, py, qx, qy, rows, n, rs):
+    """:func:`closest_to_xy` over teammates given as centre offsets (``sense_side_offsets``,
+    robots of radius rs): a trig-free surface vector decides every teammate whose
+    distance is not within SENSE_SLACK of the threshold; the others get the exact one."""
+    my = vlen(px - qx, py - qy)
+    thr = my - CLOSEST_FUDGE
+    for i in range(n):
+        sx, sy = approx_surface(rows[i, 0], rows[i, 1], rows[i, 2], rs)
+        their = vlen((sx + px) - qx, (sy + py) - qy)
+        if their >= thr + SENSE_SLACK:  # the exact distance is >= thr too
+            continue
+        if their >= thr - SENSE_SLACK:  # borderline: the exact surface vector decides
+            sx, sy, _ = surface_from_offset(rows[i, 0], rows[i, 1], rs)
+            if not vlen((sx + px) - qx, (sy + py) - qy) < thr:
+                continue
+        return False
+    return True
+
+
+@njit(cache=True)
+def toward_t(px, py, bx, by):
+    """``toward(me, b)[3]``: the angle of vsub(vec(b), me), whose old angle is vec(b)'s."""
+    x, y = bx - px, by - py
+    return atan2(y, x) if vlen(x, y) > 0.0 else atan2(by, bx)
+
+
+@njit(cache=True)
+def heading_and_kick(st, ph, k, mates, opps):
+    """(heading, kick flag) of robot k.
+
+    The original builds every point as a full vector (``vec``, ``vadd``, ``vsub``), i.e.
+    re-derives each angle by atan2; here only the angles that are read are computed, from
+    the very same components (``x if r > 0 else old`` keeps TeamBots' zero-length rule),
+    and teammates / opponents are sensed only on the paths that read them.
+    """
+    px, py = position(st, k)
+    ebx, eby = ego_ball_xy(st, k)  # ego_ball's components; its angle only if behind
+    ballx = ebx + px  # ball = vadd(vec(eb), me)
+    bally = eby + py
+    eogx, eogy = ego_our_goal_xy(st, ph, k)
+    ourgoalx = eogx + px  # ourgoal = vadd(vec(eog), me)
+    ourgoaly = eogy + py
+    west = ourgoalx < 0.0
+    east = not west
+    etgx, etgy = ego_their_goal_xy(st, ph, k)
+    theirgoalx = etgx + px
+    theirgoaly = etgy + py
+    topy = theirgoaly + GOAL_WIDTH / 2  # top = vec(theirgoal.x, theirgoal.y + w/2)
+    boty = theirgoaly - GOAL_WIDTH / 2
+
+    close = not (vlen(px - ballx, py - bally) > ROBOT_RADIUS + BALL_RADIUS + CLOSENESS)
+    behind = (ballx < px) if east else (ballx > px)
+    t_top = 0.0
+    t_bot = 0.0
     if behind:
-        rel_top = wrap_pi(vsub(top, me)[3] - eb[3])
-        rel_bot = wrap_pi(vsub(bot, me)[3] - eb[3])
-        behind = between(0.0, rel_top, rel_bot)
+        ebt = atan2(eby, ebx)  # ego_ball's angle (vec: always atan2)
+        # vsub(top, me)[3], the old angle being top's own (vec)
+        x, y = theirgoalx - px, topy - py
+        t_top = atan2(y, x) if vlen(x, y) > 0.0 else atan2(topy, theirgoalx)
+        x, y = theirgoalx - px, boty - py
+        t_bot = atan2(y, x) if vlen(x, y) > 0.0 else atan2(boty, theirgoalx)
+        behind = between(0.0, wrap_pi(t_top - ebt), wrap_pi(t_bot - ebt))
     have_ball = close and behind
 
     if have_ball:
-        heading = toward(me, ball)[3]
+        t_ball = toward_t(px, py, ballx, bally)
+        # toward(me, top / bot) equal vsub(top / bot, me): vec(top) has top's angle
         if east:
-            d_ball = wrap_2pi(toward(me, ball)[3])
-            d_top = wrap_2pi(toward(me, top)[3])
-            d_bot = wrap_2pi(toward(me, bot)[3])
+            clear_shot = between(wrap_2pi(t_ball), wrap_2pi(t_top), wrap_2pi(t_bot))
         else:
-            d_ball = wrap_pi(toward(me, ball)[3])
-            d_top = wrap_pi(toward(me, top)[3])
-            d_bot = wrap_pi(toward(me, bot)[3])
-        clear_shot = between(d_ball, d_top, d_bot)
-        if clear_shot and toward(me, etg)[2] < SHOOT_DISTANCE:  # the shoot-distance bug
-            return heading, True
-        in_goalbox = me[0] > GOAL_X if east else me[0] < -GOAL_X
-        return heading, in_goalbox  # clear, or dribble without kicking
+            clear_shot = between(wrap_pi(t_ball), wrap_pi(t_top), wrap_pi(t_bot))
+        # toward(me, etg)[2]: the shoot-distance bug
+        if clear_shot and vlen(etgx - px, etgy - py) < SHOOT_DISTANCE:
+            return t_ball, True
+        in_goalbox = px > GOAL_X if east else px < -GOAL_X
+        return t_ball, in_goalbox  # clear, or dribble without kicking
 
-    if closest_to(me, ball, mates, n_m):
+    rs = ph.robot_radius
+    n_m = sense_side_offsets(st, ph, k, side_of(ph, k), mates)
+    if closest_to_offsets(px, py, ballx, bally, mates, n_m, rs):
         off = ROBOT_RADIUS + FUDGE
-        target = vec(ball[0] + off, ball[1]) if east else vec(ball[0] - off, ball[1])
-        t = vsub(target, me)[3]
+        tx = ballx + off if east else ballx - off  # target = vec(tx, ball.y)
+        x, y = tx - px, bally - py  # vsub(target, me)
+        t = atan2(y, x) if vlen(x, y) > 0.0 else atan2(bally, tx)
         if close:  # near the ball but not behind it: run round it
-            if (me[1] > TOP_HALF_Y) != east:
+            if (py > TOP_HALF_Y) != east:
                 t = t + PI / 3
             else:
                 t = t - PI / 3
-        return sett((1.0, 0.0, 1.0, 0.0), t)[3], False
+        return sett_t(t), False  # sett((1, 0), t)[3]
 
-    if closest_to(me, ourgoal, mates, n_m) and ((me[0] > 0.0) == west):
-        return toward(me, vec(0.0, 0.0))[3], False
+    # both tests are pure: the cheap one first
+    if ((px > 0.0) == west) and closest_to_offsets(px, py, ourgoalx, ourgoaly, mates, n_m, rs):
+        # toward(me, vec(0, 0))[3]: vec(0, 0) has angle atan2(0, 0) = 0
+        x, y = 0.0 - px, 0.0 - py
+        return (atan2(y, x) if vlen(x, y) > 0.0 else atan2(0.0, 0.0)), False
 
-    # nearest opponent / teammate surface, from a sentinel of length 99999 (angle pi)
-    o = vec(-99999.0, 0.0)
-    for i in range(n_o):
-        if opps[i, 2] < o[2]:
-            o = (opps[i, 0], opps[i, 1], opps[i, 2], opps[i, 3])
-    if o[2] < 2 * ROBOT_RADIUS:
-        return sett(o, o[3] + PI)[3], False
-    m = vec(-99999.0, 0.0)
-    for i in range(n_m):
-        if mates[i, 2] < m[2]:
-            m = (mates[i, 0], mates[i, 1], mates[i, 2], mates[i, 3])
-    if m[2] < 4 * ROBOT_RADIUS:
-        return sett(m, m[3] + PI)[3], False
-    return toward(me, ball)[3], False
+    # get away from the nearest opponent / teammate surface within 0.12 / 0.24 m
+    n_o = sense_side_offsets(st, ph, k, 1 - side_of(ph, k), opps)
+    # (only the nearest counts, from a sentinel of length 99999: any longer one is alike)
+    near, x, y = nearest_surface_within(opps, n_o, rs, 2 * ROBOT_RADIUS)
+    if near:
+        return sett_t(atan2(y, x) + PI), False  # sett(o, o.t + pi)[3], o.t = vec's angle
+    near, x, y = nearest_surface_within(mates, n_m, rs, 4 * ROBOT_RADIUS)
+    if near:
+        return sett_t(atan2(y, x) + PI), False
+    return toward_t(px, py, ballx, bally), False
 
 
 @njit(cache=True)

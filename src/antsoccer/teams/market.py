@@ -9,9 +9,11 @@ bounded slot of one parameter vector (:mod:`antsoccer.teams.market_params`).
 
 - attacker: ``mu1 |P_i - S| / v_max + mu2 |theta_i - angle(goal - ball)| / omega_max
   + mu3 n_blocked_i - mu4 [i is the current attacker]``, with ``S = ball - behind *
-  unit(goal - ball)``.  ``n_blocked_i`` counts the robots within ``block_radius`` of robot
-  i's path P_i -> S (the spec's ``n_blocked(ball -> goal)`` is the same for every bidder,
-  so it could never change the result); ``theta_i`` is robot i's direction of motion as
+  unit(goal - ball)``; a current attacker that has not moved for ``stuck_time`` (trapped
+  in a crowd) bids ``+ stuck_penalty`` instead of its bonus.  ``n_blocked_i`` counts the
+  robots within ``block_radius`` of robot i's path P_i -> S (the spec's
+  ``n_blocked(ball -> goal)`` is the same for every bidder, so it could never change the
+  result); ``theta_i`` is robot i's direction of motion as
   everyone sees it (the sensors show no one else's heading): the direction of its last
   displacement of at least 3 mm, +x after a reset;
 - defender, among the rest: ``mu5 |P_i - D| / v_max - mu6 [i is the current defender]``,
@@ -27,7 +29,12 @@ then runs the same arithmetic in the same order.  Each robot remembers its own b
 the current attacker and defender (the hysteresis) in ``imem``; beliefs, motion and
 ball-velocity estimates are reset on the first tick of a game.  On that first tick the
 sensors show no robots, so the roles come from the player numbers (1 attacker,
-2 defender, 3-4 secondary).
+2 defender, 3-4 secondary).  (The goalie needs no auction.  A robot whose inputs, view,
+estimates and beliefs, are bit-identical to those of the robot that last ran the auction
+in this tick copies that result instead of recomputing it: the same function of the same
+numbers, four times cheaper; ``imem[I_MEMO_NO] = 1`` turns the shortcut off.)
+Recordings get the role in ``aux[k, 0]`` and the support point (0: +n, 1: -n) in
+``aux[k, 1]``.
 
 **Behaviours**, force fields in the team's own frame (it attacks +x), heading along the
 sum and speed its length clipped to 1; always added (except for the goalie): repulsion
@@ -35,10 +42,14 @@ from the other robots ``gain (S - d) / (S - s)`` and from the walls and corner d
 (none from an end wall inside the goal mouth):
 
 - attacker: a circular approach to the ball aiming at the centre of the widest free gap
-  of the goal mouth as seen from the ball (far: to the point ``behind`` the ball;
+  of the goal mouth as seen from the ball, turned by ``dodge_angle`` away from an
+  opponent standing on that line just ahead of the ball when the ball is beyond
+  ``dodge_x`` or jammed (far: to the point ``behind`` the ball;
   near and behind it: drive through it along the circle that meets the aim line at the
   ball, which dribbles it towards the goal; on the wrong side: circle round it);
 - secondary attackers: hold their support point, kept ``sec_ball_sphere`` from the ball;
+  when the ball is jammed (within ``jam_dist`` of its running mean position: pushed from
+  all sides, it stays put) those within ``jam_radius`` of it attack it too;
 - defender: hold D facing the ball; attack a ball within ``def_engage`` of it;
 - goalie: on its line ``goalie_line`` in front of its goal, at the height where the line
   from the ball (looked ``goalie_lookahead`` s ahead on the estimated velocity) to its
@@ -63,6 +74,7 @@ are the same on every machine.
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 from numba import njit
@@ -92,6 +104,10 @@ from antsoccer.teams.market_params import (
     CLEAR_X,
     CONE_COS,
     DEF_ENGAGE,
+    DODGE_ANGLE,
+    DODGE_DIST,
+    DODGE_WIDTH,
+    DODGE_X,
     FIELD_MARGIN,
     GOALIE_CLAMP,
     GOALIE_ENGAGE,
@@ -99,6 +115,8 @@ from antsoccer.teams.market_params import (
     GOALIE_LINE,
     GOALIE_LOOKAHEAD,
     GOALIE_RAMP,
+    JAM_DIST,
+    JAM_RADIUS,
     KICK_NOISE_COMP,
     KICK_RANGE,
     KICK_THRESHOLD,
@@ -116,6 +134,8 @@ from antsoccer.teams.market_params import (
     ROBOT_SPHERE,
     SEC_BALL_SPHERE,
     SHOT_BLOCK_MARGIN,
+    STUCK_PENALTY,
+    STUCK_TIME,
     SUP_A,
     SUP_B,
     WALL_GAIN,
@@ -134,15 +154,18 @@ IGRID = 1.0 / GRID  # exact (a power of two)
 MOVE_MIN = 0.003  # m per tick: a displacement this long gives a direction of motion
 JUMP = 0.05  # m per tick: longer displacements are resets (formation, centre spot)
 BALL_JUMP = 0.1
+JAM_DECAY = 0.9  # per tick: the running mean of the ball's position
 BALL_RADIUS_SHOT = 0.02
 
 # -- fmem layout --
 F_PRM = 0
 F_OBS = MP.N_PARAMS  # one block per robot (local index kl)
 O_BPX, O_BPY, O_BVX, O_BVY = 0, 1, 2, 3  # previous ball, estimated ball velocity (m/s)
-O_PREV = 4  # previous positions of the teammates, [NMAX, 2]
+O_BMX, O_BMY = 4, 5  # running mean of the ball's position (a jammed ball stays near it)
+O_PREV = 6  # previous positions of the teammates, [NMAX, 2]
 O_HEAD = O_PREV + 2 * NMAX  # directions of motion of the teammates, [NMAX, 2]
-OBS = O_HEAD + 2 * NMAX
+O_STILL = O_HEAD + 2 * NMAX  # ticks since each teammate last moved, [NMAX]
+OBS = O_STILL + NMAX
 F_TX = F_OBS + NMAX * OBS  # scratch: the team's positions (own frame, rounded), [NMAX, 2]
 F_OX = F_TX + 2 * NMAX  # scratch: the opponents' positions, [NMAX, 2]
 F_IV = F_OX + 2 * NMAX  # scratch: blocked intervals of the goal mouth, [NMAX, 2]
@@ -394,6 +417,8 @@ def _track(fmem, imem, kl, n, bx, by, dt):
         imem[I_HAVE + kl] = 1
         fmem[o + O_BVX] = 0.0
         fmem[o + O_BVY] = 0.0
+        fmem[o + O_BMX] = bx
+        fmem[o + O_BMY] = by
         for j in range(n):
             fmem[o + O_HEAD + 2 * j] = 1.0
             fmem[o + O_HEAD + 2 * j + 1] = 0.0
@@ -403,9 +428,13 @@ def _track(fmem, imem, kl, n, bx, by, dt):
         if dx * dx + dy * dy > BALL_JUMP * BALL_JUMP:
             fmem[o + O_BVX] = 0.0
             fmem[o + O_BVY] = 0.0
+            fmem[o + O_BMX] = bx
+            fmem[o + O_BMY] = by
         else:
             fmem[o + O_BVX] = dx / dt
             fmem[o + O_BVY] = dy / dt
+            fmem[o + O_BMX] = JAM_DECAY * fmem[o + O_BMX] + (1.0 - JAM_DECAY) * bx
+            fmem[o + O_BMY] = JAM_DECAY * fmem[o + O_BMY] + (1.0 - JAM_DECAY) * by
         for j in range(n):
             mx = fmem[F_TX + 2 * j] - fmem[o + O_PREV + 2 * j]
             my = fmem[F_TX + 2 * j + 1] - fmem[o + O_PREV + 2 * j + 1]
@@ -413,10 +442,14 @@ def _track(fmem, imem, kl, n, bx, by, dt):
             if m2 > JUMP * JUMP:
                 fmem[o + O_HEAD + 2 * j] = 1.0
                 fmem[o + O_HEAD + 2 * j + 1] = 0.0
+                fmem[o + O_STILL + j] = 0.0
             elif m2 >= MOVE_MIN * MOVE_MIN:
                 m = math.sqrt(m2)
                 fmem[o + O_HEAD + 2 * j] = mx / m
                 fmem[o + O_HEAD + 2 * j + 1] = my / m
+                fmem[o + O_STILL + j] = 0.0
+            else:
+                fmem[o + O_STILL + j] += 1.0
     fmem[o + O_BPX] = bx
     fmem[o + O_BPY] = by
     for j in range(n):
@@ -497,7 +530,7 @@ def fixed_roles(imem, kl, n):
 
 
 @njit(cache=True)
-def auction(fmem, imem, kl, n, n_o, bx, by, L, W, v_max, omega_max):
+def auction(fmem, imem, kl, n, n_o, bx, by, L, W, v_max, omega_max, dt):
     """Robot kl's allocation of every role from its view; updates its beliefs."""
     b = I_OBS + kl * OBSI
     o = F_OBS + kl * OBS
@@ -532,7 +565,10 @@ def auction(fmem, imem, kl, n, n_o, bx, by, L, W, v_max, omega_max):
         if fmem[F_PRM + MU3] > 0.0:
             cost += fmem[F_PRM + MU3] * _blocked(fmem, i, n, n_o, px, py, sx, sy, r2)
         if i == att_prev:
-            cost -= fmem[F_PRM + MU4]
+            if fmem[o + O_STILL + i] * dt >= fmem[F_PRM + STUCK_TIME]:
+                cost += fmem[F_PRM + STUCK_PENALTY]  # stuck (in a crowd, say): let go
+            else:
+                cost -= fmem[F_PRM + MU4]
         if best < 0 or cost < best_cost:
             best = i
             best_cost = cost
@@ -641,6 +677,59 @@ def _reuse(fmem, imem, kl, n, n_o, bx, by):
     return True
 
 
+@njit(cache=True)
+def _jammed(fmem, o, x, y, bx, by):
+    """Is the ball jammed (within jam_dist of its running mean) and within jam_radius of
+    the robot at (x, y)?  Then a supporter joins the attack to break the jam."""
+    jr = fmem[F_PRM + JAM_RADIUS]
+    if jr <= 0.0 or not _ball_jammed(fmem, o, bx, by):
+        return False
+    rx = bx - x
+    ry = by - y
+    return rx * rx + ry * ry < jr * jr
+
+
+@njit(cache=True)
+def _ball_jammed(fmem, o, bx, by):
+    """Is the ball within jam_dist of its running mean position (it stays put)?"""
+    jd = fmem[F_PRM + JAM_DIST]
+    if jd <= 0.0:
+        return False
+    dx = bx - fmem[o + O_BMX]
+    dy = by - fmem[o + O_BMY]
+    return dx * dx + dy * dy < jd * jd
+
+
+@njit(cache=True)
+def _dodge(fmem, n_o, bx, by, ux, uy, jammed):
+    """The aim direction u turned by dodge_angle away from the nearest opponent standing
+    on it within dodge_dist ahead of the ball (within dodge_width of the line), when the
+    ball is beyond dodge_x or jammed: pushing the ball straight into a robot only jams it."""
+    best = fmem[F_PRM + DODGE_DIST]
+    if best <= 0.0 or (bx <= fmem[F_PRM + DODGE_X] and not jammed):
+        return ux, uy
+    width = fmem[F_PRM + DODGE_WIDTH]
+    side = 0.0
+    found = False
+    for j in range(n_o):
+        wx = fmem[F_OX + 2 * j] - bx
+        wy = fmem[F_OX + 2 * j + 1] - by
+        t = wx * ux + wy * uy
+        if 0.0 < t < best:
+            lat = ux * wy - uy * wx  # > 0: the opponent is left of the line
+            if abs(lat) < width:
+                best = t
+                side = lat
+                found = True
+    if not found:
+        return ux, uy
+    a = fmem[F_PRM + DODGE_ANGLE]
+    if side > 0.0:
+        a = -a
+    sa, ca = sincos(a)
+    return ux * ca - uy * sa, ux * sa + uy * ca
+
+
 # -- shots ---------------------------------------------------------------------------------
 
 
@@ -745,6 +834,8 @@ def reset_game(fmem, imem, n):
     imem[I_CLEARS] = 0
     imem[I_MEMO] = -1
     imem[I_RECOMPUTED] = 0
+    for i in range(F_OBS, F_SIZE):  # estimates and scratch (the parameters stay)
+        fmem[i] = 0.0
     for kl in range(NMAX):
         imem[I_HAVE + kl] = 0
         b = I_OBS + kl * OBSI
@@ -794,7 +885,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
                 pass  # the goalie's role is fixed: it needs no auction
             elif not _reuse(fmem, imem, kl, n, n_o, bx, by):
                 _remember(fmem, imem, kl, n, n_o, bx, by)
-                auction(fmem, imem, kl, n, n_o, bx, by, L, W, v_max, omega_max)
+                auction(fmem, imem, kl, n, n_o, bx, by, L, W, v_max, omega_max, ph.dt)
                 imem[I_RECOMPUTED] += 1
         role = imem[b + B_ROLE + kl]
         aux[k, 0] = role
@@ -857,6 +948,8 @@ def behave(st, ph, k, kl, n, n_o, s, role, point, bx, by, fmem, imem, L, W, GW):
             _command(st, k, s, fx, fy, cur)
             if (tx - x) ** 2 + (ty - y) ** 2 < ramp * ramp:  # on the spot: face the ball
                 st.commands[k, C_HEADING] = fast_atan2(s * (by - y), s * (bx - x))
+    elif role == SECONDARY and _jammed(fmem, o, x, y, bx, by):
+        engage = True
     elif role == SECONDARY:
         tx, ty = support_point(fmem, bx, by, 1.0 if point == 0 else -1.0, L, W)
         fx, fy = _attract(tx - x, ty - y, ramp)
@@ -881,6 +974,7 @@ def behave(st, ph, k, kl, n, n_o, s, role, point, bx, by, fmem, imem, L, W, GW):
     if engage:
         ay = aim_point(fmem, n_o, bx, by, L, GW)
         ux, uy = _unit(L - bx, ay - by)
+        ux, uy = _dodge(fmem, n_o, bx, by, ux, uy, _ball_jammed(fmem, o, bx, by))
         fx, fy = _approach(x, y, bx, by, ux, uy, fmem)
         og = fmem[F_PRM + ATT_OPP_GAIN]
         mg = fmem[F_PRM + MATE_GAIN] if role != GOALIE else 0.0
@@ -932,9 +1026,15 @@ def memory(params=None, cfg=None, side: int = 0):
     return fmem, imem
 
 
+#: a parameter file named by this environment variable replaces the package's defaults
+PARAMS_ENV = "ANTSOCCER_MARKET_PARAMS"
+
+
 def make_memory(cfg, side: int, seed: int):
-    """Registry hook: the package's default parameters, fresh beliefs."""
-    return memory(None, cfg, side)
+    """Registry hook: fresh beliefs and the package's default parameters, or those of the
+    file named by ``$ANTSOCCER_MARKET_PARAMS`` (e.g. a ``antsoccer tune`` result)."""
+    path = os.environ.get(PARAMS_ENV)
+    return memory(MP.load(path) if path else None, cfg, side)
 
 
 def allocation(imem, kl: int, n: int) -> list[int]:

@@ -20,25 +20,32 @@ from numba import njit
 from antsoccer.behaviors.clay import (
     average_vv,
     avoid,
+    avoid_lean,
     jsetr,
     linear_attraction,
-    rebuild,
     swirl_vv,
+    swirl_vv_lean,
+    weighted_add_xy,
     weighted_sum2,
     weighted_sum3,
 )
+from antsoccer.sim.fdlibm import atan2
 from antsoccer.sim.sensing import (
     can_kick,
     ego_ball,
+    ego_ball_xy,
     ego_our_goal,
+    ego_our_goal_xy,
     ego_their_goal,
+    ego_their_goal_xy,
     player_number,
+    sense_mates,
     sense_robots,
     team_range,
     time_ms,
 )
 from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED
-from antsoccer.sim.vec import vadd, vec, vsub
+from antsoccer.sim.vec import setr_xy, vadd, vec, vlen, vsub
 
 R = 0.06  # abstract_robot.RADIUS
 AVOID_SPHERE = 1.0
@@ -77,13 +84,54 @@ def steer(st, ph, k, mates, opps):
 
 
 @njit(cache=True)
+def steer_lean(st, ph, k, mates):
+    """:func:`steer`, bit for bit, computing only the angles that are read (``x if r > 0
+    else old`` keeps TeamBots' zero-length rule) and sensing teammates only where Avoid
+    reads them (opponents never)."""
+    bx, by = ego_ball_xy(st, k)
+    ogx, ogy = ego_our_goal_xy(st, ph, k)
+    tgx, tgy = ego_their_goal_xy(st, ph, k)
+    if not behind_ball((bx, by), (tgx, tgy)):  # it reads the x components only
+        b = vec(bx, by)
+        # h = average_vv(og, b): vadd, whose old angle is og's, then jsetr(s, r / 2)
+        sx = ogx + bx
+        sy = ogy + by
+        sr = vlen(sx, sy)
+        hx, hy = setr_xy(atan2(sy, sx) if sr > 0.0 else atan2(ogy, ogx), sr * 0.5)
+        h = vec(hx, hy)
+        n_m = sense_mates(st, ph, k, mates, False)  # avoid_lean computes the angles it needs
+        x, y = weighted_add_xy(0.0, 0.0, 0.8, avoid_lean(mates, n_m, AVOID_SPHERE,
+                                                          AVOID_SAFETY))
+        x, y = weighted_add_xy(x, y, 1.2, swirl_vv_lean(b, h[3], SWIRL_SPHERE, SWIRL_SAFETY))
+        x, y = weighted_add_xy(x, y, 1.0, linear_attraction(h, 0.0, 0.0))
+        return vec(x, y)
+    if player_number(ph, k) == 0:
+        x, y = weighted_add_xy(0.0, 0.0, 1.0, linear_attraction(vec(bx, by), 0.0, 0.0))
+        x, y = weighted_add_xy(x, y, 1.2, linear_attraction(vec(ogx, ogy), BACK_CZ, BACK_DZ))
+        return vec(x, y)
+    # v_SweetSpot_r: vadd(jsetr(vsub(vec(b), tg), R), b); vec(b) has ego_ball's angle
+    qx = bx - tgx
+    qy = by - tgy
+    qt = atan2(qy, qx) if vlen(qx, qy) > 0.0 else atan2(by, bx)
+    jx, jy = setr_xy(qt, R)
+    ssx = jx + bx
+    ssy = jy + by
+    ssr = vlen(ssx, ssy)
+    ss = (ssx, ssy, ssr, atan2(ssy, ssx) if ssr > 0.0 else qt)
+    n_m = sense_mates(st, ph, k, mates, False)
+    x, y = weighted_add_xy(0.0, 0.0, 0.8, avoid_lean(mates, n_m, AVOID_SPHERE, AVOID_SAFETY))
+    x, y = weighted_add_xy(x, y, 1.0, linear_attraction(ss, 0.0, 0.0))
+    return vec(x, y)
+
+
+@njit(cache=True)
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     t0 = time_ms(st, ph) == 0
     for k in range(first, stop):
-        out = (1.0, 0.0, 1.0, 0.0) if t0 else rebuild(steer(st, ph, k, mates, opps))
-        if out[2] > 1.0:
-            out = jsetr(out, 1.0)
+        # steer's result is already rebuilt (rebuilding again changes nothing), and
+        # jsetr(out, 1) keeps the angle: only the speed is capped
+        out = (1.0, 0.0, 1.0, 0.0) if t0 else steer_lean(st, ph, k, mates)
         st.commands[k, C_HEADING] = out[3]
-        st.commands[k, C_SPEED] = out[2]
+        st.commands[k, C_SPEED] = 1.0 if out[2] > 1.0 else out[2]
         st.commands[k, C_KICK] = 1.0 if can_kick(st, ph, k) else 0.0
