@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import njit
+from numba import literally, njit, typeof
 
 from antsoccer.config import MatchConfig
 from antsoccer.errors import ConfigError
@@ -77,18 +77,55 @@ def note_goal(st, goals, n_goals):
 @njit(cache=True, _nrt=False)  # no reference counting: the whole loop allocates nothing
 def run_game(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps, goals,
              rec_robots, rec_ball, rec_score, rec_aux, rec_cmd):
-    """Play all remaining ticks of a game between two built-in teams. Returns the goal count."""
+    """Play all remaining ticks of a game between two built-in teams. Returns the goal count.
+
+    The team ids are compile-time constants (``literally``): each pair of teams gets its
+    own loop holding only those two teams' code, which runs 1.3-2x faster than one loop
+    holding every team's.  Call it through :func:`game_loop`, which skips the dispatcher's
+    slow path for literal arguments after the first game of a pair.
+    """
     n_goals = 0
     record = rec_robots.shape[0] > 0
     while st.ints[I_TICK] < ph.n_ticks:
         if record:
             record_frame(st, ph, st.ints[I_TICK], rec_robots, rec_ball, rec_score, rec_aux, aux)
-        decide_both(st, ph, wid, eid, wf, wi, ef, ei, aux, mates, opps)
+        decide_both(st, ph, literally(wid), literally(eid), wf, wi, ef, ei, aux, mates, opps)
         if record:
             record_commands(st, ph, st.ints[I_TICK], rec_cmd)
         physics_step(st, ph, spots)
         n_goals = note_goal(st, goals, n_goals)
     return n_goals
+
+
+_LOOPS: dict = {}  # (west id, east id, argument types) -> compiled entry point of run_game
+
+
+def game_loop(*args) -> int:
+    """``run_game(*args)``, calling the compiled loop of its team pair directly.
+
+    numba resolves literal arguments by an exception-driven slow path on every call
+    (milliseconds, as long as a whole game of simple teams); so the first call of a pair
+    goes through the dispatcher (compiling, or loading from the cache) and later ones call
+    the specialisation it made, found by its exact argument types.
+    """
+    wid, eid = int(args[3]), int(args[4])
+    arg_types = tuple(typeof(a) for i, a in enumerate(args) if i not in (3, 4))
+    key = (wid, eid, arg_types)
+    entry = _LOOPS.get(key)
+    if entry is not None:
+        return entry(*args)
+    result = run_game(*args)
+    want = (*arg_types[:3], literal_type(wid), literal_type(eid), *arg_types[3:])
+    for sig, cres in run_game.overloads.items():
+        if tuple(sig) == want:
+            _LOOPS[key] = cres.entry_point
+    return result
+
+
+def literal_type(value: int):
+    from numba.core import types
+
+    return types.literal(value)
 
 
 @dataclass
@@ -211,10 +248,10 @@ class Game:
         rec_cmd = np.zeros((T, n, 2), np.float32)
         (wf, wi), (ef, ei) = self.mems
         if self.compiled:
-            self.n_goals = run_game(st, ph, self.spots, self._team_id(0), self._team_id(1),
-                                    wf, wi, ef, ei, self.aux, self.mates, self.opps,
-                                    self.goals, rec_robots, rec_ball, rec_score, rec_aux,
-                                    rec_cmd)
+            self.n_goals = game_loop(st, ph, self.spots, self._team_id(0), self._team_id(1),
+                                     wf, wi, ef, ei, self.aux, self.mates, self.opps,
+                                     self.goals, rec_robots, rec_ball, rec_score, rec_aux,
+                                     rec_cmd)
         else:
             while st.ints[I_TICK] < ph.n_ticks:
                 if record:
