@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from numba import literally, njit, typeof
+from numba import literally, njit
 
 from antsoccer.config import MatchConfig
 from antsoccer.errors import ConfigError
@@ -34,6 +34,7 @@ from antsoccer.sim.state import (
     physics_of,
     players_of,
 )
+from antsoccer.specialise import SpecialisedCache
 from antsoccer.teams.base import Team, build_view
 from antsoccer.teams.dispatch import decide_both, decide_team
 from antsoccer.teams.registry import TeamSpec, get_team
@@ -81,8 +82,8 @@ def run_game(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps, goals,
 
     The team ids are compile-time constants (``literally``): each pair of teams gets its
     own loop holding only those two teams' code, which runs 1.3-2x faster than one loop
-    holding every team's.  Call it through :func:`game_loop`, which skips the dispatcher's
-    slow path for literal arguments after the first game of a pair.
+    holding every team's.  Call it through ``game_loop``, which skips the dispatcher's
+    slow path for literal arguments.
     """
     n_goals = 0
     record = rec_robots.shape[0] > 0
@@ -97,35 +98,8 @@ def run_game(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps, goals,
     return n_goals
 
 
-_LOOPS: dict = {}  # (west id, east id, argument types) -> compiled entry point of run_game
-
-
-def game_loop(*args) -> int:
-    """``run_game(*args)``, calling the compiled loop of its team pair directly.
-
-    numba resolves literal arguments by an exception-driven slow path on every call
-    (milliseconds, as long as a whole game of simple teams); so the first call of a pair
-    goes through the dispatcher (compiling, or loading from the cache) and later ones call
-    the specialisation it made, found by its exact argument types.
-    """
-    wid, eid = int(args[3]), int(args[4])
-    arg_types = tuple(typeof(a) for i, a in enumerate(args) if i not in (3, 4))
-    key = (wid, eid, arg_types)
-    entry = _LOOPS.get(key)
-    if entry is not None:
-        return entry(*args)
-    result = run_game(*args)
-    want = (*arg_types[:3], literal_type(wid), literal_type(eid), *arg_types[3:])
-    for sig, cres in run_game.overloads.items():
-        if tuple(sig) == want:
-            _LOOPS[key] = cres.entry_point
-    return result
-
-
-def literal_type(value: int):
-    from numba.core import types
-
-    return types.literal(value)
+#: run_game for a pair of team ids, compiled for that pair (see :mod:`antsoccer.specialise`)
+game_loop = SpecialisedCache(run_game, (3, 4))
 
 
 @dataclass

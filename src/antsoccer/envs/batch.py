@@ -32,6 +32,7 @@ from antsoccer.sim.state import (
     physics_of,
     players_of,
 )
+from antsoccer.specialise import specialised
 from antsoccer.teams.registry import get_team
 
 CONTROLS = ("macro", "raw")
@@ -218,6 +219,7 @@ class GameBatch:
         self.seeds = np.zeros(G, np.int64)
         self._all = np.ones(G, np.bool_)
         self.done = np.zeros(G, np.bool_)
+        self._step = None  # batch_step's entry point for this opponent, made at first step
 
     # -- running --
     def reset(self, which=None, seeds=None) -> None:
@@ -235,9 +237,15 @@ class GameBatch:
 
     def step(self, active=None) -> np.ndarray:
         """One environment step of the active games; returns done (bool[G], a live array)."""
-        active = self._all if active is None else np.asarray(active, np.bool_)
-        K.batch_step(self.W, self.O, self.S, self.ph, self.spots, self.ep, self.prm, active,
-                     self.done)
+        active = self._all if active is None else np.ascontiguousarray(active, np.bool_)
+        if active.shape != self.done.shape:
+            raise ConfigError(f"active must be bool[{self.done.shape[0]}], got shape "
+                              f"{active.shape}")
+        args = (self.W, self.O, self.S, self.ph, self.spots, self.ep, self.prm, active,
+                self.done, self.ep.opponent)
+        if self._step is None:  # the step compiled for this opponent (a literal id)
+            self._step = specialised(K.batch_step, args, (9,))
+        self._step(*args)
         return self.done
 
     # -- reading --

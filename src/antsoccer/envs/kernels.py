@@ -44,7 +44,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+from numba import literally, njit
 
 from antsoccer.behaviors import actions as A
 from antsoccer.learning.rewards import action_reward
@@ -406,9 +406,10 @@ def fill_obs_vec(st, ph, ep, team, opp, gi, out):
 
 @njit(cache=True)
 def game_advance(st, ph, spots, ep, prm, of, oi, aux, mates, opps, team, opp, gf, gi, ri,
-                 rf, act_in, raw_in, obs_state):
+                 rf, act_in, raw_in, obs_state, opp_id):
     """One environment step of one game: apply the decisions, run ticks until an agent
-    decides again or the game ends.  Returns True when the game is over."""
+    decides again or the game ends.  Returns True when the game is over.  ``opp_id`` is
+    ``ep.opponent`` as a compile-time constant (see :func:`batch_step`)."""
     nf = ri.shape[0]
     for i in range(nf):
         if ri[i, R_NEED] != 0:
@@ -420,7 +421,7 @@ def game_advance(st, ph, spots, ep, prm, of, oi, aux, mates, opps, team, opp, gf
     other = 1 - ep.side
     while True:
         act(st, ph, ep, prm, team, opp, gf, gi, ri, raw_in, aux)
-        decide_team(ep.opponent, st, ph, other, of, oi, aux, mates, opps)
+        decide_team(opp_id, st, ph, other, of, oi, aux, mates, opps)
         physics_step(st, ph, spots)
         gi[GI_TICKS] += 1
         if st.ints[I_TICK] >= ph.n_ticks:
@@ -454,8 +455,11 @@ def batch_reset(W, O, S, ph, spots, ep, prm, which, seeds):
 
 
 @njit(cache=True, _nrt=False)
-def batch_step(W, O, S, ph, spots, ep, prm, active, done):
-    """One environment step of every game g with active[g]; done[g] = game over."""
+def batch_step(W, O, S, ph, spots, ep, prm, active, done, opp_id):
+    """One environment step of every game g with active[g]; done[g] = game over.
+
+    ``opp_id`` (= ``ep.opponent``) is made a literal, so each opponent gets a loop of its
+    own (1.3-2x faster); call the entry point of :func:`antsoccer.specialise.specialised`."""
     for g in range(active.shape[0]):
         if not active[g]:
             done[g] = False
@@ -463,7 +467,7 @@ def batch_step(W, O, S, ph, spots, ep, prm, active, done):
         st = world_of(W, g)
         d = game_advance(st, ph, spots, ep, prm, O.fmem[g], O.imem[g], O.aux[g], O.mates[g],
                          O.opps[g], S.team[g], S.opp[g], S.gf[g], S.gi[g], S.ri[g], S.rf[g],
-                         S.act_in[g], S.raw_in[g], S.obs_state[g])
+                         S.act_in[g], S.raw_in[g], S.obs_state[g], literally(opp_id))
         done[g] = d
         nf = S.ri.shape[1]
         for i in range(nf):
