@@ -47,7 +47,7 @@ import numpy as np
 from numba import literally, njit
 
 from antsoccer.behaviors import actions as A
-from antsoccer.learning.rewards import action_reward
+from antsoccer.learning.rewards import action_reward, touch_events
 from antsoccer.learning.state import state_of
 from antsoccer.sim.fdlibm import atan2
 from antsoccer.sim.physics import init_world, physics_step
@@ -56,12 +56,10 @@ from antsoccer.sim.sensing import (
     ego_ball_xy,
     heading,
     just_scored,
-    last_toucher,
     mirror_heading,
     mirror_sign,
     position,
     sense_robot_centres,
-    side_of,
     team_range,
 )
 from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED, I_TICK, WorldState
@@ -190,7 +188,6 @@ def sense(st, ph, ep, prm, team, opp, gf, gi, ri, rf, obs_state, final):
         new_game(gi, ri, rf)
     sgn = mirror_sign(ph, first)
     L = ph.half_length
-    R = ph.robot_radius
     # the team's picture, own frame (as the learning team builds it)
     n_m, n_o = sense_robot_centres(st, ph, first, team, opp)
     see = tick > 0
@@ -218,28 +215,10 @@ def sense(st, ph, ep, prm, team, opp, gf, gi, ri, rf, obs_state, final):
         rebase = True
     gf[GF_PREV_BX] = bx
     gf[GF_PREV_BY] = by
-    opp_touch = False
-    lt = last_toucher(st)
-    new_lt = -1
-    if lt >= 0 and lt != gi[GI_PREV_LT]:
-        new_lt = lt
-        if side_of(ph, lt) != side:
-            opp_touch = True
+    lt, new_lt, reach2, n_touching, opp_touch = touch_events(
+        st, ph, side, first, n, team, n_o, opp, see, bx, by, gi[GI_PREV_LT],
+        ep.touch_margin)
     gi[GI_PREV_LT] = lt
-    reach = R + ep.touch_margin
-    reach2 = reach * reach
-    n_touching = 0
-    for i in range(n):
-        dx = team[i, 0] - bx
-        dy = team[i, 1] - by
-        if dx * dx + dy * dy < reach2 or new_lt == first + i:
-            n_touching += 1
-    if see:
-        for j in range(n_o):
-            dx = opp[j, 0] - bx
-            dy = opp[j, 1] - by
-            if dx * dx + dy * dy < reach2:
-                opp_touch = True
     js = just_scored(st, ph, first)
     gi[GI_JS] = js
     if js != 0:

@@ -30,6 +30,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from antsoccer.sim.sensing import last_toucher, side_of
+
 
 @njit(cache=True)
 def action_reward(progress, threshold, self_touch, mate_touch, opp_touch, magnitude,
@@ -73,3 +75,37 @@ def apply_delayed(q, hist, size, head, count, sign, magnitude, alpha):
     for k in range(1, count + 1):
         entry = hist[(head - k) % size]
         q[entry] += alpha * sign * magnitude / k
+
+
+@njit(cache=True)
+def touch_events(st, ph, side, first, n, mates, n_o, opps, see, bx, by, prev_lt, margin):
+    """Who touched the ball in the last tick, for side `side` (robots first..first+n-1).
+
+    mates float64[n, 2] / opps float64[n_o, 2]: positions (m, the team's own frame, like
+    bx, by); a robot touches when its centre is within robot_radius + margin of the ball
+    or it has just become the last toucher (prev_lt: the last toucher seen before; -1 for
+    none); opponents count only when `see`.  Returns (last toucher, new toucher or -1,
+    squared reach in m^2, number of own robots touching, whether an opponent touched).
+    """
+    opp_touch = False
+    lt = last_toucher(st)
+    new_lt = -1
+    if lt >= 0 and lt != prev_lt:
+        new_lt = lt
+        if side_of(ph, lt) != side:
+            opp_touch = True
+    reach = ph.robot_radius + margin
+    reach2 = reach * reach
+    n_touching = 0
+    for i in range(n):
+        dx = mates[i, 0] - bx
+        dy = mates[i, 1] - by
+        if dx * dx + dy * dy < reach2 or new_lt == first + i:
+            n_touching += 1
+    if see:
+        for j in range(n_o):
+            dx = opps[j, 0] - bx
+            dy = opps[j, 1] - by
+            if dx * dx + dy * dy < reach2:
+                opp_touch = True
+    return lt, new_lt, reach2, n_touching, opp_touch

@@ -54,7 +54,7 @@ from antsoccer.config import MAX_TEAM_SIZE
 from antsoccer.errors import ConfigError
 from antsoccer.learning import qlambda as QL
 from antsoccer.learning.config import LearnerConfig
-from antsoccer.learning.rewards import action_reward, apply_delayed, history_push
+from antsoccer.learning.rewards import action_reward, apply_delayed, history_push, touch_events
 from antsoccer.learning.state import state_of
 from antsoccer.learning.table import ExperienceTable
 from antsoccer.sim.fdlibm import atan2
@@ -63,12 +63,10 @@ from antsoccer.sim.sensing import (
     ego_ball_xy,
     heading,
     just_scored,
-    last_toucher,
     mirror_heading,
     mirror_sign,
     position,
     sense_robot_centres,
-    side_of,
     team_range,
     time_ms,
 )
@@ -146,7 +144,6 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
     t_ms = time_ms(st, ph)
     sgn = mirror_sign(ph, first)
     L = ph.half_length
-    R = ph.robot_radius
     ns = imem[IM_NS]
     sa = ns * N_ACT
     rows = imem[IM_ROWS]
@@ -187,28 +184,10 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
     fmem[F_PREV_BX] = bx
     fmem[F_PREV_BY] = by
     # touches: the last toucher changed, or a robot is in contact with the ball
-    opp_touch = False
-    lt = last_toucher(st)
-    new_lt = -1
-    if lt >= 0 and lt != imem[IM_PREV_LT]:
-        new_lt = lt
-        if side_of(ph, lt) != side:
-            opp_touch = True
+    lt, new_lt, reach2, n_touching, opp_touch = touch_events(
+        st, ph, side, first, n, mates, n_o, opps, see, bx, by, imem[IM_PREV_LT],
+        fmem[F_TOUCH_MARGIN])
     imem[IM_PREV_LT] = lt
-    reach = R + fmem[F_TOUCH_MARGIN]
-    reach2 = reach * reach
-    n_touching = 0
-    for i in range(n):
-        dx = mates[i, 0] - bx
-        dy = mates[i, 1] - by
-        if dx * dx + dy * dy < reach2 or new_lt == first + i:
-            n_touching += 1
-    if see:
-        for j in range(n_o):
-            dx = opps[j, 0] - bx
-            dy = opps[j, 1] - by
-            if dx * dx + dy * dy < reach2:
-                opp_touch = True
     js = just_scored(st, ph, first)
     goalie_i = n - 1
     n_field = n - 1
