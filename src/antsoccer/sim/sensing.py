@@ -301,19 +301,6 @@ def mirror_heading(ph, k, a):
     return a if k < ph.n_west else clip_rad(a + PI)
 
 
-@njit(cache=True)
-def own_frame_position(st, ph, k, x, y):
-    """A global point (x, y) in robot k's team frame."""
-    s = mirror_sign(ph, k)
-    return s * x, s * y
-
-
-@njit(cache=True)
-def ball_position_own(st, ph, k):
-    """The ball's position in robot k's team frame (x towards the goal it attacks)."""
-    b = ego_ball(st, k)
-    s = mirror_sign(ph, k)
-    return s * (st.robots[k, RX] + b[0]), s * (st.robots[k, RY] + b[1])
 
 
 @njit(cache=True)

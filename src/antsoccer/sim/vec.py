@@ -85,11 +85,6 @@ def vsub(a, b):
     return _rederive(a[0] - b[0], a[1] - b[1], a[3])
 
 
-@register_jitable
-def vaddxy(a, x, y):
-    """a + (x, y), with ``vadd``'s rule."""
-    return _rederive(a[0] + x, a[1] + y, a[3])
-
 
 @register_jitable
 def setx(a, x):
@@ -132,11 +127,6 @@ def unit(a):
     return setr(a, 1.0)
 
 
-@register_jitable
-def rotate_pi(a):
-    """"Rotate by pi" as the original does it: ``sett(t + pi)``."""
-    return sett(a, a[3] + PI)
-
 
 # -- lean helpers for hot team code ------------------------------------------------------
 # The functions above re-derive a vector's angle by atan2 after every change, as TeamBots
@@ -150,13 +140,6 @@ def vlen(x, y):
     """The length every function above gives the vector (x, y) (``vec``'s r)."""
     return math.sqrt(x * x + y * y)
 
-
-@register_jitable
-def vangle(x, y, r, old_t):
-    """The angle ``vadd``/``vsub``/``setx``/``sety`` give (x, y) of length r = vlen(x, y):
-    atan2, or the kept old angle when r == 0.  For a lazy old angle write
-    ``atan2(y, x) if r > 0.0 else <old angle>`` instead."""
-    return atan2(y, x) if r > 0.0 else old_t
 
 
 @register_jitable
