@@ -50,8 +50,11 @@ from antsoccer.behaviors.fields import (
     repulsion,
     repulsion_magnitude,
     spring_away,
+    to_command,
     walls_repulsion,
 )
+from antsoccer.sim.sensing import heading, mirror_heading
+from antsoccer.sim.state import C_HEADING, C_SPEED
 
 ATTACK, SUPPORT, DEFEND, PASS_CLOSEST, PASS_FORWARD, GOALIE = range(6)
 ACTION_NAMES = ("attack", "support", "defend", "pass_closest", "pass_forward", "goalie")
@@ -252,3 +255,17 @@ def goalie(mx, my, bx, by, hdg, prm, ph):
         if dbx * dbx + dby * dby < KICK_CONSIDER * KICK_CONSIDER:
             want = facing(hdg, 1.0, 0.0, 0.0)
     return fx, fy, want
+
+
+@njit(cache=True)
+def drive_along(st, ph, k, fx, fy):
+    """Command robot k along the force (fx, fy) of its team's own frame (:func:`to_command`):
+    the heading wrapped to [0, 2 pi) and mirrored to the world, the speed the force's
+    length clipped to 1; a zero force keeps the robot's heading and stops it."""
+    h_own, speed = to_command(fx, fy, 0.0)
+    if speed > 0.0:
+        st.commands[k, C_HEADING] = mirror_heading(ph, k, h_own if h_own >= 0.0
+                                                   else h_own + 2.0 * math.pi)
+    else:
+        st.commands[k, C_HEADING] = heading(st, k)
+    st.commands[k, C_SPEED] = speed

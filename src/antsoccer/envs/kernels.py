@@ -49,7 +49,6 @@ from numba import literally, njit
 from antsoccer.behaviors import actions as A
 from antsoccer.learning.rewards import action_reward, touch_events
 from antsoccer.learning.state import state_of
-from antsoccer.sim.fdlibm import atan2
 from antsoccer.sim.physics import init_world, physics_step
 from antsoccer.sim.sensing import (
     can_kick,
@@ -322,15 +321,7 @@ def act(st, ph, ep, prm, team, opp, gf, gi, ri, raw_in, aux):
             st.commands[k, C_HEADING] = mirror_heading(ph, k, h)
             st.commands[k, C_SPEED] = sp
         else:
-            m = math.sqrt(fx * fx + fy * fy)
-            if m > 1e-12:
-                h_own = atan2(fy, fx)
-                st.commands[k, C_HEADING] = mirror_heading(ph, k, h_own if h_own >= 0.0
-                                                           else h_own + 2.0 * math.pi)
-                st.commands[k, C_SPEED] = min(1.0, m)
-            else:
-                st.commands[k, C_HEADING] = heading(st, k)
-                st.commands[k, C_SPEED] = 0.0
+            A.drive_along(st, ph, k, fx, fy)
         kick = want and can_kick(st, ph, k)
         st.commands[k, C_KICK] = 1.0 if kick else 0.0
         if i != goalie_i:

@@ -57,7 +57,6 @@ from antsoccer.learning.config import LearnerConfig
 from antsoccer.learning.rewards import action_reward, apply_delayed, history_push, touch_events
 from antsoccer.learning.state import state_of
 from antsoccer.learning.table import ExperienceTable
-from antsoccer.sim.fdlibm import atan2
 from antsoccer.sim.sensing import (
     can_kick,
     ego_ball_xy,
@@ -70,7 +69,7 @@ from antsoccer.sim.sensing import (
     team_range,
     time_ms,
 )
-from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED, I_TICK
+from antsoccer.sim.state import C_KICK, I_TICK
 
 LAYOUT_VERSION = 1
 N_ACT = QL.N_ACTIONS
@@ -277,15 +276,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
                                           hdg, fmem, ph)
             aux[k, 0] = act
         aux[k, 1] = s_now
-        m = math.sqrt(fx * fx + fy * fy)
-        if m > 1e-12:
-            h_own = atan2(fy, fx)
-            st.commands[k, C_HEADING] = mirror_heading(ph, k, h_own if h_own >= 0.0
-                                                       else h_own + 2.0 * math.pi)
-            st.commands[k, C_SPEED] = min(1.0, m)
-        else:
-            st.commands[k, C_HEADING] = heading(st, k)
-            st.commands[k, C_SPEED] = 0.0
+        A.drive_along(st, ph, k, fx, fy)
         kick = want and can_kick(st, ph, k)
         st.commands[k, C_KICK] = 1.0 if kick else 0.0
         if i != goalie_i:
