@@ -23,6 +23,10 @@ from antsoccer.teams.braitenberg import LearningTeam
 L, W = 1.37, 0.7625
 
 
+def _visits(q):
+    return np.zeros(q.shape[0])
+
+
 # -- state encoding --------------------------------------------------------------------
 
 
@@ -191,7 +195,8 @@ def test_watkins_q_lambda_learns_the_chain(lam):
         else:
             r, s2 = 0.0, s
         a2, _ = QL.choose(q, s2, 5, 0.5, rng, 0)
-        QL.watkins_update(q, e, s, a, r, s2, a2, 0.05, gamma, lam, True, 5)
+        QL.watkins_update(q, e, s, a, r, s2, a2, 0.05, gamma, lam, True, 5, _visits(q),
+                          False)
         s, a = s2, a2
     assert q.reshape(n, 5) == pytest.approx(_chain_values(gamma, n), rel=0.08)
 
@@ -202,17 +207,17 @@ def test_traces_replacing_decay_and_cut_on_exploration():
     e = np.zeros(2 * 5)
     e[3] = 0.5  # an old trace on state 0, action 3
     # greedy next action: traces decay by gamma * lambda, e(s, a) replaced by 1
-    QL.watkins_update(q, e, 0, 1, 0.0, 1, 2, 0.1, 0.9, 0.8, True, 5)
+    QL.watkins_update(q, e, 0, 1, 0.0, 1, 2, 0.1, 0.9, 0.8, True, 5, _visits(q), False)
     assert e[1] == pytest.approx(0.72)
     assert e[3] == 0.0  # replacing: the other actions of the state are cleared
     e[6] = 0.5
     # exploratory next action (not the greedy 2): every trace is cut
-    QL.watkins_update(q, e, 0, 1, 0.0, 1, 4, 0.1, 0.9, 0.8, True, 5)
+    QL.watkins_update(q, e, 0, 1, 0.0, 1, 4, 0.1, 0.9, 0.8, True, 5, _visits(q), False)
     assert not e.any()
     # accumulating traces add up
     e2 = np.zeros(10)
     e2[1] = 0.5
-    QL.watkins_update(q, e2, 0, 1, 0.0, 1, 2, 0.1, 0.9, 0.8, False, 5)
+    QL.watkins_update(q, e2, 0, 1, 0.0, 1, 2, 0.1, 0.9, 0.8, False, 5, _visits(q), False)
     assert e2[1] == pytest.approx(1.5 * 0.72)
 
 
@@ -220,7 +225,8 @@ def test_watkins_update_delta():
     q = np.zeros(10)
     q[5:] = [0.0, 2.0, 0.0, 0.0, 0.0]
     e = np.zeros(10)
-    delta = QL.watkins_update(q, e, 0, 0, 1.0, 1, 1, 0.5, 0.9, 0.8, True, 5)
+    delta = QL.watkins_update(q, e, 0, 0, 1.0, 1, 1, 0.5, 0.9, 0.8, True, 5, _visits(q),
+                              False)
     assert delta == pytest.approx(1.0 + 0.9 * 2.0)
     assert q[0] == pytest.approx(0.5 * 2.8)
 
@@ -249,12 +255,53 @@ def test_immediate_reward_cases():
     assert f(0.0, 0.05, False, True, 1.0) == -1.0  # an opponent got it
     assert f(0.3, 0.05, False, True, 1.0) == 0.0  # forward but lost
     g = RW.action_reward
-    assert g(0.3, 0.05, False, True, False, 1.0, True) == 0.0  # not my touch
-    assert g(0.3, 0.05, True, False, False, 1.0, True) == 1.0
-    assert g(0.0, 0.05, True, False, False, 1.0, True) == 0.0  # touched, nothing gained
-    assert g(0.0, 0.05, True, True, False, 1.0, True) == 1.0  # and a teammate got it
-    assert g(0.0, 0.05, True, False, True, 1.0, True) == -1.0
-    assert g(0.0, 0.05, False, True, False, 1.0, False) == 1.0  # team events
+    own, team = RW.OWN_TOUCH, RW.TEAM_TOUCH
+    assert g(0.3, 0.05, False, True, False, 1.0, own) == 0.0  # not my touch
+    assert g(0.3, 0.05, True, False, False, 1.0, own) == 1.0
+    assert g(0.0, 0.05, True, False, False, 1.0, own) == 0.0  # touched, nothing gained
+    assert g(0.0, 0.05, True, True, False, 1.0, own) == 1.0  # and a teammate got it
+    assert g(0.0, 0.05, True, False, True, 1.0, own) == -1.0
+    assert g(0.0, 0.05, False, True, False, 1.0, team) == 1.0  # team events
+    # progress: the ball's progress alone, whoever touched it
+    assert g(0.3, 0.05, False, False, True, 2.0, RW.PROGRESS) == 2.0
+    assert g(0.0, 0.05, True, True, False, 2.0, RW.PROGRESS) == 0.0
+    assert g(-0.3, 0.05, True, False, False, 2.0, RW.PROGRESS) == -2.0
+    assert g(-0.3, 0.05, True, False, False, 2.0, RW.PROGRESS_LINEAR) == pytest.approx(-0.6)
+
+
+def test_delayed_reward_once_per_shared_entry():
+    """Mode "once": an entry in several robots' histories gets D/k once, with its
+    smallest k; per robot it would get one D/k per history."""
+    hs = 4
+    hists = np.zeros((3, hs), np.int64)
+    heads = np.zeros(3, np.int64)
+    counts = np.zeros(3, np.int64)
+    for i, entries in enumerate([(5, 8, 3), (3, 5), (9, 3, 9)]):
+        for e in entries:
+            heads[i], counts[i] = RW.history_push(hists[i], hs, heads[i], counts[i], e)
+    q = np.zeros(12)
+    RW.apply_delayed_once(q, hists, hs, heads, counts, 3, 1.0, 10.0, 0.1)
+    # 3 is latest (k=1) in robot 0; 5 latest in robot 1; 9 latest in robot 2; 8 is k=2
+    assert q[3] == pytest.approx(1.0)
+    assert q[5] == pytest.approx(1.0)
+    assert q[9] == pytest.approx(1.0)
+    assert q[8] == pytest.approx(0.5)
+    per_robot = np.zeros(12)
+    for i in range(3):
+        RW.apply_delayed(per_robot, hists[i], hs, heads[i], counts[i], 1.0, 10.0, 0.1)
+    assert per_robot[3] == pytest.approx(1.0 + 0.5 + 0.5)  # robot 0 k=1, robot 1 k=2, robot 2 k=2
+    assert q.sum() < per_robot.sum()
+
+
+def test_k_zero_never_explores():
+    """K = 0 is purely greedy from kick-off on (0 ** 0 would be 1 at t = 0)."""
+    assert QL.epsilon_at(0.0, 0.0, 10.0) == 0.0
+    team = LearningTeam(LearnerConfig(exploration_k=0.0))
+    for seed in range(3):
+        team.play("brian", seed=seed)
+        st = team.stats()
+        assert st["decisions"] > 100
+        assert st["explored"] == 0
 
 
 def test_delayed_weights_d_over_k():
@@ -417,3 +464,25 @@ def test_score_rate_is_vectorised():
     opp = np.array([1, 3, 0, 0])
     assert score_rate(own, opp) == pytest.approx([1.5, -1.5, 0.0, 5.0])
     assert running_means([1.0] * 10 + [3.0] * 10 + [5.0] * 5) == [1.0, 3.0]
+
+
+def test_counted_step_size_is_a_sample_average_then_alpha():
+    """step_size "counted": an entry's first 1/alpha updates average its targets exactly;
+    after that it moves by alpha like the constant rule."""
+    q = np.zeros(10)
+    e = np.zeros(10)
+    vis = np.zeros(10)
+    rewards = [1.0, 3.0, -1.0, 5.0]
+    for r in rewards:  # gamma 0: the target is the reward; s2 = 1 (another state)
+        QL.watkins_update(q, e, 0, 0, r, 1, 0, 0.1, 0.0, 0.0, True, 5, vis, True)
+    assert vis[0] == 4
+    assert q[0] == pytest.approx(np.mean(rewards))
+    for _ in range(20):
+        QL.watkins_update(q, e, 0, 0, 0.0, 1, 0, 0.1, 0.0, 0.0, True, 5, vis, True)
+    before = q[0]
+    QL.watkins_update(q, e, 0, 0, 1.0, 1, 0, 0.1, 0.0, 0.0, True, 5, vis, True)
+    assert q[0] == pytest.approx(before + 0.1 * (1.0 - before))  # 25 visits > 1/alpha
+    q2 = np.zeros(10)
+    QL.watkins_update(q2, np.zeros(10), 0, 0, 1.0, 1, 0, 0.1, 0.0, 0.0, True, 5,
+                      np.zeros(10), False)
+    assert q2[0] == pytest.approx(0.1)  # constant: alpha from the first update

@@ -18,6 +18,7 @@ from antsoccer.config import MatchConfig, RulesConfig
 from antsoccer.envs import kernels as K
 from antsoccer.errors import ConfigError
 from antsoccer.learning.config import LearnerConfig
+from antsoccer.learning.rewards import REWARD_MODES
 from antsoccer.learning.state import n_states as _n_states
 from antsoccer.sim.state import (
     BX,
@@ -196,7 +197,8 @@ class GameBatch:
             reward_mode=K.REWARD_PAPER if c.reward == "paper" else K.REWARD_GOALS,
             rows=lc.grid_rows, cols=lc.grid_cols, touch_margin=float(lc.touch_margin),
             progress=float(lc.progress_threshold), immediate=float(lc.immediate_reward),
-            delayed=float(lc.delayed_reward), require_touch=bool(lc.require_touch),
+            delayed=float(lc.delayed_reward),
+            imm_mode=REWARD_MODES.index(lc.immediate_reward_mode),
             vec_obs=c.observation == "vector")
         rows = max(n, 1)
         self.W = K.WorldBatch(

@@ -107,7 +107,7 @@ class EnvParams(NamedTuple):
     progress: float  #: progress threshold of the immediate reward (m)
     immediate: float  #: I
     delayed: float  #: D (reward per goal scored, minus per goal conceded)
-    require_touch: bool  #: immediate rewards only for the robot's own ball play
+    imm_mode: int  #: the immediate reward's mode (antsoccer.learning.rewards codes)
     vec_obs: bool  #: fill the continuous observation
 
 
@@ -263,7 +263,7 @@ def sense(st, ph, ep, prm, team, opp, gf, gi, ri, rf, obs_state, final):
                 progress = rf[i, RF_START] - dist_goal
                 r = action_reward(progress, ep.progress, ri[i, R_SELF] != 0,
                                   ri[i, R_MATE] != 0, ri[i, R_OPP] != 0, ep.immediate,
-                                  ep.require_touch)
+                                  ep.imm_mode)
                 rf[i, RF_IMMEDIATE] = r
                 if ep.reward_mode == REWARD_PAPER:
                     rf[i, RF_REWARD] += r

@@ -20,7 +20,7 @@ import numpy as np
 
 from antsoccer.learning import qlambda as QL
 from antsoccer.learning.config import LearnerConfig
-from antsoccer.learning.rewards import apply_delayed, history_push
+from antsoccer.learning.rewards import apply_delayed, apply_delayed_once, history_push
 from antsoccer.learning.score import score_rate
 
 N_ACT = QL.N_ACTIONS
@@ -32,7 +32,8 @@ class TabularAgent:
     def __init__(self, config: LearnerConfig | None = None, table=None, freeze: bool = False):
         self.config = c = config or LearnerConfig()
         self.freeze = bool(freeze)
-        self.q = np.zeros(c.n_states * N_ACT)
+        self.q = np.full(c.n_states * N_ACT, c.initial_q)
+        self.visits = np.zeros(c.n_states * N_ACT)
         if table is not None:
             self.q[:] = np.asarray(table, dtype=np.float64).ravel()
         self.rng = np.zeros(1, np.int64)
@@ -73,10 +74,14 @@ class TabularAgent:
             info = infos[agents[0]]
             js = info["goal"]
             if js != 0:  # a goal: delayed reward on every history, traces and histories reset
+                if learning and c.delayed_reward_mode == "once":
+                    apply_delayed_once(self.q, hist, hs, head, count, nf, float(js),
+                                       c.delayed_reward, c.alpha)
                 for i in range(nf):
                     if learning:
-                        apply_delayed(self.q, hist[i], hs, head[i], count[i], float(js),
-                                      c.delayed_reward, c.alpha)
+                        if c.delayed_reward_mode != "once":
+                            apply_delayed(self.q, hist[i], hs, head[i], count[i], float(js),
+                                          c.delayed_reward, c.alpha)
                         traces[i] = 0.0
                     count[i] = 0
                     head[i] = 0
@@ -92,7 +97,8 @@ class TabularAgent:
                     if pending[i]:
                         QL.watkins_update(self.q, traces[i], s_prev[i], a_prev[i],
                                           rewards[a], s, a2, c.alpha, c.gamma, c.lam,
-                                          c.replacing_traces, N_ACT)
+                                          c.replacing_traces, N_ACT, self.visits,
+                                          c.step_size == "counted")
                     head[i], count[i] = history_push(hist[i], hs, head[i], count[i],
                                                      s * N_ACT + a2)
                 pending[i] = True

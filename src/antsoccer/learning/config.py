@@ -26,6 +26,12 @@ ALIASES = {
 }
 
 
+#: how a goal's delayed reward reaches the shared table (``delayed_reward_mode``)
+DELAYED_MODES = ("per_robot", "once")
+#: the learning rate's rule (``step_size``)
+STEP_SIZES = ("constant", "counted")
+
+
 @dataclass(frozen=True)
 class LearnerConfig:
     """Everything the Braitenberg learning team can be told (see the module docstring)."""
@@ -39,6 +45,8 @@ class LearnerConfig:
     immediate_reward: float = 1.0  #: I: magnitude of the immediate reward / punishment
     delayed_reward: float = 10.0  #: D: a goal adds alpha * (+-D / k) to the k-th latest entry
     alpha: float = 0.05  #: learning rate (spec proposes 0.1; 0.05 measured more stable)
+    step_size: str = "constant"  #: constant (alpha) or counted (max(alpha, 1/visits) per
+    #: entry: a sample average for an entry's first 1/alpha updates)
     gamma: float = 0.9  #: discount per decision
     lam: float = 0.8  #: lambda of the eligibility traces
     replacing_traces: bool = True  #: replacing (True) or accumulating (False) traces
@@ -47,8 +55,14 @@ class LearnerConfig:
     redecide_on_state_change: bool = True  #: also re-decide whenever the state changes
     progress_threshold: float = 0.05  #: m the ball must gain (lose) towards their goal
     touch_margin: float = 0.01  #: m beyond contact (robot radius) that counts as a touch
-    require_touch: bool = True  #: immediate rewards only for actions in which the robot
-    #: itself touched the ball (False: every robot shares the team's ball events)
+    immediate_reward_mode: str = "own_touch"  #: what the immediate reward measures:
+    #: own_touch (only actions in which the robot itself touched the ball), team_touch (the
+    #: team's ball events), progress (+I/0/-I by ball progress, no touch terms),
+    #: progress_linear (I per metre of ball progress), own_progress (progress, only for
+    #: actions in which the robot itself touched the ball)
+    delayed_reward_mode: str = "per_robot"  #: per_robot (each robot's history, so a shared
+    #: entry can get D/k once per robot) or once (each table entry once per goal)
+    initial_q: float = 0.0  #: Q value of every entry of a new table (probabilities 0.2 either way)
     forced_action: int = -1  #: debug: every field player runs this action (0..4), no learning
     # -- motion (spec 1, Arkin/Balch motor-schema shapes) --
     kick_threshold_deg: float = 15.0  #: kick when the aim point is this close to the heading
@@ -119,16 +133,47 @@ class LearnerConfig:
         return cls.from_dict(data)
 
     def with_params(self, params) -> LearnerConfig:
-        """Apply ``NAME=VALUE`` strings (``K=0.7``, ``GD=4x4``, ``alpha=0.2`` ...)."""
+        """Apply ``NAME=VALUE`` strings (``K=0.7``, ``GD=4x4``, ``alpha=0.2`` ...).
+
+        ``preset=paper`` (see :data:`PRESETS`) is applied first, wherever it stands, so
+        ``--param preset=paper --param K=0.9`` is the paper's setting with K = 0.9."""
         changes = {}
+        preset = None
         for text in params or ():
             if "=" not in text:
                 raise ConfigError(f"--param expects NAME=VALUE, got {text!r}")
             key, _, value = text.partition("=")
+            if key.strip() == "preset":
+                preset = value.strip()
+                if preset not in PRESETS:
+                    raise ConfigError(f"unknown preset {preset!r}; known: {', '.join(PRESETS)}")
+                continue
             changes[key.strip()] = value.strip()
         merged = self.to_dict()
+        if preset is not None:
+            merged.update(PRESETS[preset])
         merged.update(_normalise_keys(changes, from_text=True))
         return LearnerConfig(**merged)
+
+
+#: named settings for ``--param preset=NAME``.  ``paper``: the paper's system as written,
+#: with the spec's proposed values where the paper is silent (docs/learning.md says why
+#: and by how much each default departs from it).
+PRESETS = {
+    "paper": {
+        "redecide_on_state_change": True,  # decide again whenever the state changes
+        "immediate_reward_mode": "team_touch",  # ball closer to their goal, or the robot or
+        # a teammate touches it again; punished: ball back, or an opponent got it
+        "delayed_reward_mode": "per_robot",  # each robot's last HS actions, D / k
+        "step_size": "constant",
+        "alpha": 0.1,
+        "exploration_k": 0.7,
+        "exploration_tau_s": 10.0,
+        "delayed_reward": 10.0,
+        "immediate_reward": 1.0,
+        "initial_q": 0.0,
+    },
+}
 
 
 def _field_types() -> dict:
@@ -157,6 +202,8 @@ def _convert(name: str, value, typ: str):
         if text in ("0", "false", "no", "off"):
             return False
         raise ConfigError(f"{name} must be true or false, got {value!r}")
+    if typ == "str":
+        return str(value)
     if typ == "int":
         if isinstance(value, bool):
             raise ConfigError(f"{name} must be an integer, got {value!r}")
@@ -183,6 +230,10 @@ def _normalise_keys(data: dict, from_text: bool = False) -> dict:
         if key == "GD":
             out["grid_rows"], out["grid_cols"] = _parse_gd(value)
             continue
+        if key == "require_touch":  # files of format 1 (before immediate_reward_mode)
+            own = _convert(key, value, "bool")
+            out["immediate_reward_mode"] = "own_touch" if own else "team_touch"
+            continue
         name = ALIASES.get(key, key)
         if name not in types:
             known = ", ".join(sorted([*types, *ALIASES, "GD"]))
@@ -195,7 +246,10 @@ def validate(cfg: LearnerConfig) -> None:
     """Refuse impossible values with a message naming the value and what is allowed."""
     for f in fields(cfg):
         v = getattr(cfg, f.name)
-        if f.type == "bool":
+        if f.type == "str":
+            if not isinstance(v, str):
+                raise ConfigError(f"{f.name} must be a string, got {v!r}")
+        elif f.type == "bool":
             if not isinstance(v, bool):
                 raise ConfigError(f"{f.name} must be true or false, got {v!r}")
         elif f.type == "int":
@@ -244,5 +298,15 @@ def validate(cfg: LearnerConfig) -> None:
                            ("support_sphere", "support_safety")):
         s_val, f_val = getattr(cfg, sphere), getattr(cfg, safety)
         need(0 <= f_val < s_val, f"{safety} ({f_val}) must be >= 0 and below {sphere} ({s_val})")
+    from antsoccer.learning.rewards import REWARD_MODES
+
+    need(cfg.immediate_reward_mode in REWARD_MODES,
+         f"immediate_reward_mode must be one of {', '.join(REWARD_MODES)}, "
+         f"got {cfg.immediate_reward_mode!r}")
+    need(cfg.delayed_reward_mode in DELAYED_MODES,
+         f"delayed_reward_mode must be one of {', '.join(DELAYED_MODES)}, "
+         f"got {cfg.delayed_reward_mode!r}")
+    need(cfg.step_size in STEP_SIZES,
+         f"step_size must be one of {', '.join(STEP_SIZES)}, got {cfg.step_size!r}")
     need(cfg.support_lane_sphere > 0,
          f"support_lane_sphere must be > 0, got {cfg.support_lane_sphere}")

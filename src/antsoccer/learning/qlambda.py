@@ -73,7 +73,10 @@ def randint(state, slot, n):
 
 @njit(cache=True)
 def epsilon_at(k, t_s, tau_s):
-    """Exploration rate at game time t_s: K ** (t / tau)."""
+    """Exploration rate at game time t_s: K ** (t / tau); 0 for K = 0 at every t (the
+    formula's 0 ** 0 = 1 at kick-off would make a "greedy" K = 0 explore there)."""
+    if k == 0.0:
+        return 0.0
     return k ** (t_s / tau_s)
 
 
@@ -119,8 +122,14 @@ def choose(q, s, n_actions, eps, rng, slot):
 
 
 @njit(cache=True)
-def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_actions):
-    """One Watkins Q(lambda) step (see the module docstring). Returns delta."""
+def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_actions,
+                   visits, counted):
+    """One Watkins Q(lambda) step (see the module docstring). Returns delta.
+
+    visits float64[like q]: how often each entry was updated as the current (s, a); it is
+    incremented here.  With ``counted``, entry i moves by ``max(alpha, 1 / visits[i])``
+    instead of alpha: a sample average until 1/alpha visits, so a rarely tried action's
+    value is not held at its initial value (the lock-in of a constant small alpha)."""
     best = max_q(q, s2, n_actions)
     # a* = a2 when a2 ties for the best, so Q(s2, a*) = best either way
     greedy_next = q[s2 * n_actions + a2] == best
@@ -133,11 +142,15 @@ def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_action
     else:
         e[s * n_actions + a] += 1.0
     decay = gamma * lam if greedy_next else 0.0
+    visits[s * n_actions + a] += 1.0
     ad = alpha * delta
     for i in range(q.shape[0]):
         ei = e[i]
         if ei != 0.0:
-            q[i] += ad * ei
+            if counted and visits[i] * alpha < 1.0:
+                q[i] += delta * ei / max(visits[i], 1.0)
+            else:
+                q[i] += ad * ei
             ei *= decay
             e[i] = ei if ei > 1e-12 else 0.0
     return delta

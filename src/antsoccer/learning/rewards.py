@@ -32,17 +32,31 @@ from numba import njit
 
 from antsoccer.sim.sensing import last_toucher, side_of
 
+#: immediate reward modes (``LearnerConfig.immediate_reward_mode``), as compiled codes
+REWARD_MODES = ("own_touch", "team_touch", "progress", "progress_linear", "own_progress")
+OWN_TOUCH, TEAM_TOUCH, PROGRESS, PROGRESS_LINEAR, OWN_PROGRESS = range(5)
+
 
 @njit(cache=True)
-def action_reward(progress, threshold, self_touch, mate_touch, opp_touch, magnitude,
-                  require_touch):
-    """The immediate reward of one finished action (see the module docstring)."""
-    if require_touch:
+def action_reward(progress, threshold, self_touch, mate_touch, opp_touch, magnitude, mode):
+    """The immediate reward of one finished action (see the module docstring).
+
+    mode: OWN_TOUCH (only the robot's own ball play counts), TEAM_TOUCH (the team's ball
+    events), PROGRESS (+I / 0 / -I by the ball's progress alone, no touch terms) or
+    PROGRESS_LINEAR (I per metre of progress) or OWN_PROGRESS (PROGRESS, for actions in
+    which the robot itself touched the ball; 0 otherwise)."""
+    if mode == OWN_TOUCH:
         if not self_touch:
             return 0.0
         return immediate_reward(progress, threshold, mate_touch, opp_touch, magnitude)
-    return immediate_reward(progress, threshold, self_touch or mate_touch, opp_touch,
-                            magnitude)
+    if mode == TEAM_TOUCH:
+        return immediate_reward(progress, threshold, self_touch or mate_touch, opp_touch,
+                                magnitude)
+    if mode == PROGRESS or (mode == OWN_PROGRESS and self_touch):
+        return immediate_reward(progress, threshold, False, False, magnitude)
+    if mode == OWN_PROGRESS:
+        return 0.0
+    return magnitude * progress
 
 
 @njit(cache=True)
@@ -109,3 +123,28 @@ def touch_events(st, ph, side, first, n, mates, n_o, opps, see, bx, by, prev_lt,
             if dx * dx + dy * dy < reach2:
                 opp_touch = True
     return lt, new_lt, reach2, n_touching, opp_touch
+
+
+@njit(cache=True)
+def apply_delayed_once(q, hists, size, heads, counts, n, sign, magnitude, alpha):
+    """The delayed reward of a goal over n robots' histories, each table entry once.
+
+    hists int64[>=n, size], heads / counts int64[>=n]: the robots' ring buffers.  An entry
+    that stands in several histories (the table is shared) gets ``alpha * sign * D / k``
+    once, with k its smallest temporal distance over the robots (:func:`apply_delayed`
+    would add it once per robot).  O((n * size)^2) per goal; allocation-free."""
+    for i in range(n):
+        for k in range(1, counts[i] + 1):
+            entry = hists[i, (heads[i] - k) % size]
+            dup = False
+            for j in range(n):
+                for k2 in range(1, counts[j] + 1):
+                    if hists[j, (heads[j] - k2) % size] != entry:
+                        continue
+                    if k2 < k or (k2 == k and j < i):
+                        dup = True
+                    break  # an entry stands at most once in one history's latest-first scan
+                if dup:
+                    break
+            if not dup:
+                q[entry] += alpha * sign * magnitude / k

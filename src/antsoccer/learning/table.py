@@ -55,9 +55,9 @@ class ExperienceTable:
 
     @classmethod
     def uniform(cls, config: LearnerConfig | None = None) -> ExperienceTable:
-        """The initial table: all Q equal (0), so every probability is 0.2."""
+        """The initial table: all Q equal (``initial_q``), so every probability is 0.2."""
         config = config or LearnerConfig()
-        return cls(config, np.zeros((config.n_states, N_ACTIONS)), 0)
+        return cls(config, np.full((config.n_states, N_ACTIONS), config.initial_q), 0)
 
     @property
     def probabilities(self) -> np.ndarray:

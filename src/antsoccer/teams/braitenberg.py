@@ -33,6 +33,7 @@ fmem float64:
   F_PREV_BX, F_PREV_BY   ball position (own frame) on the previous tick
   F_REWARD_SUM, F_REWARD_N  sum and count of immediate rewards this game (diagnostics)
   [imem[IM_OFF_Q], +S*A)        the Q table, entry s * 5 + a
+  [imem[IM_OFF_N], +S*A)        visit counts of the table's entries (count-based step size)
   [imem[IM_OFF_E], +NMAX*S*A)   eligibility traces, one block of S*A per robot
   [imem[IM_OFF_RF], +NMAX*RF)   per-robot floats (slot RF_START: ball distance to their
                                 goal when the current action started)
@@ -54,7 +55,14 @@ from antsoccer.config import MAX_TEAM_SIZE
 from antsoccer.errors import ConfigError
 from antsoccer.learning import qlambda as QL
 from antsoccer.learning.config import LearnerConfig
-from antsoccer.learning.rewards import action_reward, apply_delayed, history_push, touch_events
+from antsoccer.learning.rewards import (
+    REWARD_MODES,
+    action_reward,
+    apply_delayed,
+    apply_delayed_once,
+    history_push,
+    touch_events,
+)
 from antsoccer.learning.state import state_of
 from antsoccer.learning.table import ExperienceTable
 from antsoccer.sim.sensing import (
@@ -78,7 +86,8 @@ NMAX = MAX_TEAM_SIZE  # robots a memory can serve (any team size up to this)
 # learning parameter slots in fmem (after the behaviour block)
 (F_K, F_TAU, F_ALPHA, F_GAMMA, F_LAMBDA, F_REPLACING, F_PROB_EPS, F_INTERVAL_MS,
  F_PROGRESS, F_TOUCH_MARGIN, F_I, F_D, F_PREV_BX, F_PREV_BY, F_REWARD_SUM,
- F_REWARD_N, F_REQUIRE_TOUCH, F_ON_CHANGE) = range(A.N_PARAMS, A.N_PARAMS + 18)
+ F_REWARD_N, F_REWARD_MODE, F_ON_CHANGE, F_DELAYED_ONCE, F_COUNTED) = range(
+    A.N_PARAMS, A.N_PARAMS + 20)
 F_DIAG = 64  # 2 x 15 slots: sum and count of immediate rewards per (closest, action)
 F_HEADER = 128
 
@@ -87,6 +96,7 @@ F_HEADER = 128
  IM_PREV_LT, IM_GAMES, IM_OFF_Q, IM_OFF_E, IM_OFF_RF, IM_OFF_RI, IM_OFF_HIST,
  IM_DECISIONS, IM_EXPLORED, IM_UPDATES, IM_GOAL_REWARDS) = range(20)
 IM_ACTION_COUNT = 24  # 6 slots: decisions per action (5 = goalie, unused) this game
+IM_OFF_N = 30
 I_HEADER = 32
 
 # per-robot ints
@@ -156,6 +166,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
     forced = imem[IM_FORCED]
     learning = imem[IM_FREEZE] == 0 and forced < 0
     q = fmem[oq:oq + sa]
+    visits = fmem[imem[IM_OFF_N]:imem[IM_OFF_N] + sa]
 
     # -- the team's picture, own frame: opponents from the first robot's sensors, every
     #    robot's own position from its own sensor (teammates are seen from tick 1 on)
@@ -192,11 +203,18 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
     n_field = n - 1
 
     if js != 0:
+        if learning and fmem[F_DELAYED_ONCE] != 0.0:
+            apply_delayed_once(q, imem[oh:oh + n_field * hs].reshape(n_field, hs), hs,
+                               imem[ori + RI_HEAD:ori + n_field * RI:RI],
+                               imem[ori + RI_COUNT:ori + n_field * RI:RI], n_field,
+                               float(js), fmem[F_D], fmem[F_ALPHA])
         for i in range(n_field):
             b = ori + i * RI
             if learning:
-                apply_delayed(q, imem[oh + i * hs:oh + (i + 1) * hs], hs, imem[b + RI_HEAD],
-                              imem[b + RI_COUNT], float(js), fmem[F_D], fmem[F_ALPHA])
+                if fmem[F_DELAYED_ONCE] == 0.0:
+                    apply_delayed(q, imem[oh + i * hs:oh + (i + 1) * hs], hs,
+                                  imem[b + RI_HEAD], imem[b + RI_COUNT], float(js), fmem[F_D],
+                                  fmem[F_ALPHA])
                 imem[IM_GOAL_REWARDS] += 1
                 for e in range(sa):
                     fmem[oe + i * sa + e] = 0.0
@@ -243,7 +261,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
                                           imem[b + RI_SELF_TOUCH] != 0,
                                           imem[b + RI_MATE_TOUCH] != 0,
                                           imem[b + RI_OPP_TOUCH] != 0, fmem[F_I],
-                                          fmem[F_REQUIRE_TOUCH] != 0.0)
+                                          int(fmem[F_REWARD_MODE]))
                         fmem[F_REWARD_SUM] += r
                         fmem[F_REWARD_N] += 1.0
                         dslot = ((imem[b + RI_STATE] // 3) % 3) * N_ACT + act
@@ -252,7 +270,8 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
                         QL.watkins_update(q, fmem[oe + i * sa:oe + (i + 1) * sa],
                                           imem[b + RI_STATE], act, r, s_now, a2,
                                           fmem[F_ALPHA], fmem[F_GAMMA], fmem[F_LAMBDA],
-                                          fmem[F_REPLACING] != 0.0, N_ACT)
+                                          fmem[F_REPLACING] != 0.0, N_ACT, visits,
+                                          fmem[F_COUNTED] != 0.0)
                         imem[IM_UPDATES] += 1
                     head, count = history_push(imem[oh + i * hs:oh + (i + 1) * hs], hs,
                                                imem[b + RI_HEAD], imem[b + RI_COUNT],
@@ -290,13 +309,14 @@ def _sizes(config: LearnerConfig):
     ns = config.n_states
     sa = ns * N_ACT
     off_q = F_HEADER
-    off_e = off_q + sa
+    off_n = off_q + sa
+    off_e = off_n + sa
     off_rf = off_e + NMAX * sa
     f_len = off_rf + NMAX * RF
     off_ri = I_HEADER
     off_hist = off_ri + NMAX * RI
     i_len = off_hist + NMAX * config.history_size
-    return off_q, off_e, off_rf, f_len, off_ri, off_hist, i_len
+    return off_q, off_n, off_e, off_rf, f_len, off_ri, off_hist, i_len
 
 
 class LearningTeam:
@@ -316,7 +336,7 @@ class LearningTeam:
         self.config = config or LearnerConfig()
         self.freeze = bool(freeze)
         self.games_played = 0
-        off_q, off_e, off_rf, f_len, off_ri, off_hist, i_len = _sizes(self.config)
+        off_q, off_n, off_e, off_rf, f_len, off_ri, off_hist, i_len = _sizes(self.config)
         self.fmem = np.zeros(f_len)
         self.imem = np.zeros(i_len, np.int64)
         c = self.config
@@ -328,6 +348,7 @@ class LearningTeam:
         im[IM_HS] = c.history_size
         im[IM_NMAX] = NMAX
         im[IM_OFF_Q] = off_q
+        im[IM_OFF_N] = off_n
         im[IM_OFF_E] = off_e
         im[IM_OFF_RF] = off_rf
         im[IM_OFF_RI] = off_ri
@@ -346,9 +367,12 @@ class LearningTeam:
         f[F_TOUCH_MARGIN] = c.touch_margin
         f[F_I] = c.immediate_reward
         f[F_D] = c.delayed_reward
-        f[F_REQUIRE_TOUCH] = 1.0 if c.require_touch else 0.0
+        f[F_REWARD_MODE] = float(REWARD_MODES.index(c.immediate_reward_mode))
+        f[F_DELAYED_ONCE] = 1.0 if c.delayed_reward_mode == "once" else 0.0
+        f[F_COUNTED] = 1.0 if c.step_size == "counted" else 0.0
         f[F_ON_CHANGE] = 1.0 if c.redecide_on_state_change else 0.0
         QL.seed_rng(self.imem, IM_RNG, 0)
+        self.table[:] = c.initial_q
         if table is not None:
             self.set_table(table)
 
@@ -357,6 +381,13 @@ class LearningTeam:
     def table(self) -> np.ndarray:
         """Live view of the Q values, float64[n_states, 5] (writes change the team)."""
         off = int(self.imem[IM_OFF_Q])
+        return self.fmem[off: off + self.config.n_states * N_ACT].reshape(
+            self.config.n_states, N_ACT)
+
+    @property
+    def visits(self) -> np.ndarray:
+        """Live view of the entries' visit counts, float64[n_states, 5]."""
+        off = int(self.imem[IM_OFF_N])
         return self.fmem[off: off + self.config.n_states * N_ACT].reshape(
             self.config.n_states, N_ACT)
 
