@@ -280,7 +280,7 @@ def test_delayed_reward_once_per_shared_entry():
         for e in entries:
             heads[i], counts[i] = RW.history_push(hists[i], hs, heads[i], counts[i], e)
     q = np.zeros(12)
-    RW.apply_delayed_once(q, hists, hs, heads, counts, 3, 1.0, 10.0, 0.1)
+    RW.apply_delayed_once(q, hists, hs, heads, counts, 3, 1.0, 10.0, 0.1, False)
     # 3 is latest (k=1) in robot 0; 5 latest in robot 1; 9 latest in robot 2; 8 is k=2
     assert q[3] == pytest.approx(1.0)
     assert q[5] == pytest.approx(1.0)

@@ -76,12 +76,12 @@ class TabularAgent:
             if js != 0:  # a goal: delayed reward on every history, traces and histories reset
                 if learning and c.delayed_reward_mode == "once":
                     apply_delayed_once(self.q, hist, hs, head, count, nf, float(js),
-                                       c.delayed_reward, c.alpha)
+                                       c.delayed_reward, c.alpha, False)
                 for i in range(nf):
                     if learning:
                         if c.delayed_reward_mode != "once":
                             apply_delayed(self.q, hist[i], hs, head[i], count[i], float(js),
-                                          c.delayed_reward, c.alpha)
+                                          c.delayed_reward, c.alpha, False)
                         traces[i] = 0.0
                     count[i] = 0
                     head[i] = 0

@@ -157,6 +157,30 @@ def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_action
 
 
 @njit(cache=True)
+def watkins_terminal(q, e, s, a, r, alpha, replacing, n_actions, visits, counted):
+    """The last step of an episode: (s, a) earned r and nothing follows (no bootstrap).
+    delta = r - Q(s, a); the traces carry it back, then are cleared.  Returns delta."""
+    delta = r - q[s * n_actions + a]
+    if replacing:
+        base = s * n_actions
+        for b in range(n_actions):
+            e[base + b] = 0.0
+        e[base + a] = 1.0
+    else:
+        e[s * n_actions + a] += 1.0
+    visits[s * n_actions + a] += 1.0
+    for i in range(q.shape[0]):
+        ei = e[i]
+        if ei != 0.0:
+            if counted and visits[i] * alpha < 1.0:
+                q[i] += delta * ei / max(visits[i], 1.0)
+            else:
+                q[i] += alpha * delta * ei
+            e[i] = 0.0
+    return delta
+
+
+@njit(cache=True)
 def normalise_row(q, s, n_actions, eps, out):
     """out[0:n] = (Q(s,.) - min + eps) / sum(...): the probabilities of state s."""
     base = s * n_actions

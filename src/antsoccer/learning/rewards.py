@@ -126,13 +126,15 @@ def touch_events(st, ph, side, first, n, mates, n_o, opps, see, bx, by, prev_lt,
 
 
 @njit(cache=True)
-def apply_delayed_once(q, hists, size, heads, counts, n, sign, magnitude, alpha):
+def apply_delayed_once(q, hists, size, heads, counts, n, sign, magnitude, alpha, toward):
     """The delayed reward of a goal over n robots' histories, each table entry once.
 
     hists int64[>=n, size], heads / counts int64[>=n]: the robots' ring buffers.  An entry
     that stands in several histories (the table is shared) gets ``alpha * sign * D / k``
     once, with k its smallest temporal distance over the robots (:func:`apply_delayed`
-    would add it once per robot).  O((n * size)^2) per goal; allocation-free."""
+    would add it once per robot).  With ``toward``, the entry moves a step ``alpha / k``
+    towards the goal's value instead: ``Q += alpha / k * (sign * D - Q)``, so repeated
+    goals cannot push a value past +-D.  O((n * size)^2) per goal; allocation-free."""
     for i in range(n):
         for k in range(1, counts[i] + 1):
             entry = hists[i, (heads[i] - k) % size]
@@ -146,5 +148,9 @@ def apply_delayed_once(q, hists, size, heads, counts, n, sign, magnitude, alpha)
                     break  # an entry stands at most once in one history's latest-first scan
                 if dup:
                     break
-            if not dup:
+            if dup:
+                continue
+            if toward:
+                q[entry] += alpha / k * (sign * magnitude - q[entry])
+            else:
                 q[entry] += alpha * sign * magnitude / k

@@ -54,7 +54,7 @@ from antsoccer.behaviors import actions as A
 from antsoccer.config import MAX_TEAM_SIZE
 from antsoccer.errors import ConfigError
 from antsoccer.learning import qlambda as QL
-from antsoccer.learning.config import LearnerConfig
+from antsoccer.learning.config import DELAYED_MODES, LearnerConfig
 from antsoccer.learning.rewards import (
     REWARD_MODES,
     action_reward,
@@ -86,7 +86,7 @@ NMAX = MAX_TEAM_SIZE  # robots a memory can serve (any team size up to this)
 # learning parameter slots in fmem (after the behaviour block)
 (F_K, F_TAU, F_ALPHA, F_GAMMA, F_LAMBDA, F_REPLACING, F_PROB_EPS, F_INTERVAL_MS,
  F_PROGRESS, F_TOUCH_MARGIN, F_I, F_D, F_PREV_BX, F_PREV_BY, F_REWARD_SUM,
- F_REWARD_N, F_REWARD_MODE, F_ON_CHANGE, F_DELAYED_ONCE, F_COUNTED) = range(
+ F_REWARD_N, F_REWARD_MODE, F_ON_CHANGE, F_DELAYED_MODE, F_COUNTED) = range(
     A.N_PARAMS, A.N_PARAMS + 20)
 F_DIAG = 64  # 2 x 15 slots: sum and count of immediate rewards per (closest, action)
 F_HEADER = 128
@@ -107,6 +107,7 @@ RI = 10
 RF_START = 0
 RF = 1
 
+DELAYED_PER_ROBOT, DELAYED_ONCE, DELAYED_TARGET, DELAYED_TERMINAL = range(4)  # DELAYED_MODES
 BALL_JUMP = 0.1  # m in one tick: only a reset moves the ball this far (max 0.025 m/tick)
 
 
@@ -203,18 +204,25 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
     n_field = n - 1
 
     if js != 0:
-        if learning and fmem[F_DELAYED_ONCE] != 0.0:
+        dmode = int(fmem[F_DELAYED_MODE])
+        if learning and dmode in (DELAYED_ONCE, DELAYED_TARGET):
             apply_delayed_once(q, imem[oh:oh + n_field * hs].reshape(n_field, hs), hs,
                                imem[ori + RI_HEAD:ori + n_field * RI:RI],
                                imem[ori + RI_COUNT:ori + n_field * RI:RI], n_field,
-                               float(js), fmem[F_D], fmem[F_ALPHA])
+                               float(js), fmem[F_D], fmem[F_ALPHA], dmode == DELAYED_TARGET)
         for i in range(n_field):
             b = ori + i * RI
             if learning:
-                if fmem[F_DELAYED_ONCE] == 0.0:
+                if dmode == DELAYED_PER_ROBOT:
                     apply_delayed(q, imem[oh + i * hs:oh + (i + 1) * hs], hs,
                                   imem[b + RI_HEAD], imem[b + RI_COUNT], float(js), fmem[F_D],
                                   fmem[F_ALPHA])
+                elif dmode == DELAYED_TERMINAL and imem[b + RI_PENDING] != 0:
+                    QL.watkins_terminal(q, fmem[oe + i * sa:oe + (i + 1) * sa],
+                                        imem[b + RI_STATE], imem[b + RI_ACTION],
+                                        js * fmem[F_D], fmem[F_ALPHA],
+                                        fmem[F_REPLACING] != 0.0, N_ACT, visits,
+                                        fmem[F_COUNTED] != 0.0)
                 imem[IM_GOAL_REWARDS] += 1
                 for e in range(sa):
                     fmem[oe + i * sa + e] = 0.0
@@ -368,7 +376,7 @@ class LearningTeam:
         f[F_I] = c.immediate_reward
         f[F_D] = c.delayed_reward
         f[F_REWARD_MODE] = float(REWARD_MODES.index(c.immediate_reward_mode))
-        f[F_DELAYED_ONCE] = 1.0 if c.delayed_reward_mode == "once" else 0.0
+        f[F_DELAYED_MODE] = float(DELAYED_MODES.index(c.delayed_reward_mode))
         f[F_COUNTED] = 1.0 if c.step_size == "counted" else 0.0
         f[F_ON_CHANGE] = 1.0 if c.redecide_on_state_change else 0.0
         QL.seed_rng(self.imem, IM_RNG, 0)
