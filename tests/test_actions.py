@@ -18,6 +18,7 @@ from antsoccer.learning.config import LearnerConfig
 from antsoccer.match import Game
 from antsoccer.sim.state import BX, BY, HT, HX, HY, RX, RY, physics_of
 from antsoccer.teams.braitenberg import LearningTeam
+from antsoccer.training import play_game
 
 
 def run_forced(action, robots, ball=(0.0, 0.0), length=20.0, side=0, headings=None):
@@ -69,7 +70,7 @@ def test_attack_alone_scores_within_40_s(start):
 
 def test_attack_as_a_team_scores_often_on_the_empty_field():
     team = LearningTeam(LearnerConfig(forced_action=A.ATTACK))
-    goals = [team.play("empty", seed=s).west_goals for s in range(3)]
+    goals = [play_game(team, "empty", seed=s).west_goals for s in range(3)]
     assert min(goals) >= 8  # about 17 goals in 120 s
 
 

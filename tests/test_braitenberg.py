@@ -5,11 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from antsoccer import match
 from antsoccer.config import MatchConfig
 from antsoccer.learning.config import LearnerConfig
-from antsoccer.match import Game, play_game
+from antsoccer.match import Game
 from antsoccer.teams import braitenberg as B
 from antsoccer.teams.registry import get_team
+from antsoccer.training import play_game
 
 
 def test_registered_with_aliases():
@@ -22,7 +24,7 @@ def test_registered_with_aliases():
 
 @pytest.mark.parametrize("west, east", [("braitenberg", "null"), ("gotoball", "learner")])
 def test_plays_through_the_registry_with_a_fresh_table(west, east):
-    result = play_game(west, east, seed=4, record=True)
+    result = match.play_game(west, east, seed=4, record=True)
     rec = result.recording
     side = slice(0, 5) if west == "braitenberg" else slice(5, 10)
     moved = np.hypot(*(rec.robots[-1, side, :2] - rec.robots[0, side, :2]).T)
@@ -39,7 +41,7 @@ def test_same_seed_same_game_and_same_table():
     for _ in range(2):
         team = B.LearningTeam()
         scores = [(r.west_goals, r.east_goals) for r in
-                  (team.play("null", seed=s) for s in range(3))]
+                  (play_game(team, "null", seed=s) for s in range(3))]
         runs.append((scores, team.table.copy()))
     assert runs[0][0] == runs[1][0]
     assert np.array_equal(runs[0][1], runs[1][1])
@@ -47,12 +49,12 @@ def test_same_seed_same_game_and_same_table():
 
 def test_learning_changes_the_table_freeze_does_not():
     team = B.LearningTeam()
-    team.play("empty", seed=1)
+    play_game(team, "empty", seed=1)
     assert team.games_played == 1
     assert np.any(team.table != 0.0)
     q = team.table.copy()
     frozen = B.LearningTeam(table=q, freeze=True)
-    frozen.play("null", seed=2)
+    play_game(frozen, "null", seed=2)
     assert np.array_equal(frozen.table, q)
     assert frozen.games_played == 0
     assert frozen.stats()["updates"] == 0
@@ -60,21 +62,21 @@ def test_learning_changes_the_table_freeze_does_not():
 
 def test_forced_action_runs_that_action_and_does_not_learn():
     team = B.LearningTeam(LearnerConfig(forced_action=2))
-    result = team.play("empty", seed=0, record=True)
+    result = play_game(team, "empty", seed=0, record=True)
     assert (result.recording.aux[1:, :4, 0] == 2).all()
     assert not team.table.any()
 
 
 def test_one_table_serves_either_side():
     team = B.LearningTeam()
-    r = team.play("null", seed=3, side="east")
+    r = play_game(team, "null", seed=3, side="east")
     assert r.west == "null" and r.east == "braitenberg"
     assert team.games_played == 1 and team.table.any()
 
 
 def test_save_and_load_round_trip(tmp_path):
     team = B.LearningTeam(LearnerConfig(history_size=7))
-    team.play("empty", seed=0)
+    play_game(team, "empty", seed=0)
     path = team.save(tmp_path / "t.json")
     back = B.LearningTeam.from_file(path)
     assert back.config == team.config and back.games_played == 1
@@ -122,7 +124,8 @@ def test_memory_layout_is_self_describing():
 
 def _mean_goals(q, opponent, freeze, n=20):
     team = B.LearningTeam(table=q, freeze=freeze)
-    return float(np.mean([team.play(opponent, seed=10_000 + s).west_goals for s in range(n)]))
+    return float(np.mean([play_game(team, opponent, seed=10_000 + s).west_goals
+                          for s in range(n)]))
 
 
 @pytest.mark.parametrize("seed", [0, 1])
@@ -140,14 +143,14 @@ def test_learning_works_empty_field_then_null_team(seed):
     """
     team = B.LearningTeam()
     for s in range(100):
-        team.play("empty", seed=seed * 1000 + s)
+        play_game(team, "empty", seed=seed * 1000 + s)
     uniform = np.zeros_like(team.table)
     learned = _mean_goals(team.table.copy(), "empty", freeze=True)
     baseline = _mean_goals(uniform, "empty", freeze=True)
     assert learned > 3.0 * baseline and learned - baseline > 3.0, (learned, baseline)
 
     for s in range(100):
-        team.play("null", seed=seed * 1000 + 500 + s)
+        play_game(team, "null", seed=seed * 1000 + 500 + s)
     learned = _mean_goals(team.table.copy(), "null", freeze=False)
     baseline = _mean_goals(uniform, "null", freeze=True)
     assert learned > 1.8 * baseline and learned - baseline > 0.5, (learned, baseline)

@@ -31,6 +31,7 @@ from antsoccer.errors import ConfigError, UnknownTeamError  # noqa: E402
 from antsoccer.learning.score import score_rate  # noqa: E402
 from antsoccer.match import Game  # noqa: E402
 from antsoccer.teams.braitenberg import LearningTeam  # noqa: E402
+from antsoccer.training import play_game  # noqa: E402
 
 SHORT = {"length_s": 4.0}
 
@@ -165,7 +166,7 @@ def test_env_with_tabular_learner_replays_learning(side):
     env = E.soccer_parallel_env(opponent="brian", side=side, decision="learner")
     team, agent = LearningTeam(), TabularAgent()
     for seed in range(3):
-        r = team.play("brian", seed=seed, side=side)
+        r = play_game(team, "brian", seed=seed, side=side)
         own, opp = (r.west_goals, r.east_goals) if side == "west" else (r.east_goals,
                                                                         r.west_goals)
         assert agent.play(env, seed) == (own, opp)

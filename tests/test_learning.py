@@ -19,6 +19,7 @@ from antsoccer.learning.table import ACTIONS, ExperienceTable
 from antsoccer.match import Game
 from antsoccer.sim.state import RX, RY
 from antsoccer.teams.braitenberg import LearningTeam
+from antsoccer.training import play_game
 
 L, W = 1.37, 0.7625
 
@@ -144,7 +145,7 @@ def test_exploration_restarts_each_game():
     team = LearningTeam(LearnerConfig(exploration_k=0.5))
     explored = []
     for seed in range(3):
-        team.play("empty", seed=seed)
+        play_game(team, "empty", seed=seed)
         explored.append(team.stats()["explored"])
     assert min(explored) >= 10
     assert explored[2] > 0.3 * explored[0]

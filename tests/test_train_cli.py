@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from antsoccer.cli import main
+from antsoccer.commands import train as train_command
 from antsoccer.learning.table import ExperienceTable
 from antsoccer.teams import braitenberg as B
 
@@ -73,16 +74,16 @@ def test_freeze_leaves_the_table_untouched(tmp_path, capsys):
 
 
 def test_ctrl_c_saves_the_games_done(tmp_path, capsys, monkeypatch):
-    real = B.LearningTeam.play
+    real = train_command.play_game
     calls = {"n": 0}
 
-    def play(self, *a, **k):
+    def play(*a, **k):
         calls["n"] += 1
         if calls["n"] == 3:
             raise KeyboardInterrupt
-        return real(self, *a, **k)
+        return real(*a, **k)
 
-    monkeypatch.setattr(B.LearningTeam, "play", play)
+    monkeypatch.setattr(train_command, "play_game", play)
     table = tmp_path / "t.json"
     code, out, _ = run(capsys, "train", "--against", "empty", "--games", "5", "--table",
                        str(table), "--length", "10", "--json")

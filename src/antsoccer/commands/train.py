@@ -23,6 +23,7 @@ from antsoccer.learning.table import ExperienceTable
 from antsoccer.match import sized_config
 from antsoccer.teams.braitenberg import LearningTeam
 from antsoccer.teams.registry import get_team
+from antsoccer.training import play_game
 
 NAME = "train"
 HELP = "train the learning team (braitenberg) against a team, carrying one table through"
@@ -80,7 +81,7 @@ def run(args) -> int:
 
             for i in range(args.games):
                 seed = args.seed + i
-                result = team.play(opponent.name, seed=seed, side=args.side, config=mcfg)
+                result = play_game(team, opponent.name, seed=seed, side=args.side, config=mcfg)
                 own, opp = ((result.west_goals, result.east_goals) if args.side == "west"
                             else (result.east_goals, result.west_goals))
                 rate = float(score_rate(own, opp))

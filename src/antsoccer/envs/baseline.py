@@ -203,12 +203,13 @@ def eval_ppo(model, cfg: BaselineConfig):
 def train_tabular(cfg: BaselineConfig):
     """The built-in learning team for cfg.games games; returns (team, results, seconds)."""
     from antsoccer.teams.braitenberg import LearningTeam
+    from antsoccer.training import play_game
 
     team = LearningTeam()
     out = []
     t0 = time.perf_counter()
     for s in range(cfg.seed, cfg.seed + cfg.games):
-        r = team.play(cfg.opponent, seed=s)
+        r = play_game(team, cfg.opponent, seed=s)
         out.append((s, r.west_goals, r.east_goals))
     return team, out, time.perf_counter() - t0
 
@@ -219,6 +220,7 @@ def eval_tabular(team, cfg: BaselineConfig, forced_action: int = -1):
 
     Returns ([(seed, own, opp), ...], share of each macro action among the decisions)."""
     from antsoccer.teams.braitenberg import LearningTeam
+    from antsoccer.training import play_game
 
     if forced_action >= 0:
         frozen = LearningTeam(team.config.with_(forced_action=forced_action), freeze=True)
@@ -227,7 +229,7 @@ def eval_tabular(team, cfg: BaselineConfig, forced_action: int = -1):
     out = []
     counts = np.zeros(len(ACTION_NAMES))
     for s in range(cfg.eval_seed, cfg.eval_seed + cfg.eval_games):
-        r = frozen.play(cfg.opponent, seed=s)
+        r = play_game(frozen, cfg.opponent, seed=s)
         counts += frozen.stats()["action_counts"]
         out.append((s, r.west_goals, r.east_goals))
     return out, counts / counts.sum()

@@ -33,6 +33,7 @@ from antsoccer.sim.state import (
     players_of,
 )
 from antsoccer.specialise import specialised
+from antsoccer.teams.learner_tick import learner_params
 from antsoccer.teams.registry import get_team
 
 CONTROLS = ("macro", "raw")
@@ -188,15 +189,16 @@ class GameBatch:
         nf = c.n_agents
         self.n_agents = nf
         lc = c.learner_config
-        self.prm = A.params_from(lc)
+        learner_rule = c.decision == "learner"
+        # the learner's parameters, its decision rule on this env's clock (ticks)
+        self.prm = learner_params(
+            lc, interval=c.ticks_per_decision, on_kick=learner_rule,
+            on_change=learner_rule and bool(lc.redecide_on_state_change))
         self.ep = K.EnvParams(
             side=self.side, opponent=int(self.opponent.team_id), raw=c.control == "raw",
-            learner_rule=c.decision == "learner", interval=c.ticks_per_decision,
-            on_change=bool(lc.redecide_on_state_change),
+            learner_rule=learner_rule,
             reward_mode=K.REWARD_PAPER if c.reward == "paper" else K.REWARD_GOALS,
-            rows=lc.grid_rows, cols=lc.grid_cols, touch_margin=float(lc.touch_margin),
-            progress=float(lc.progress_threshold), immediate=float(lc.immediate_reward),
-            delayed=float(lc.delayed_reward), require_touch=bool(lc.require_touch),
+            rows=lc.grid_rows, cols=lc.grid_cols,
             vec_obs=c.observation == "vector")
         rows = max(n, 1)
         self.W = K.WorldBatch(
@@ -259,7 +261,7 @@ class GameBatch:
 
     def deciding(self, g: int = 0) -> np.ndarray:
         """bool[NF]: which agents of game g decide at this step."""
-        return self.S.ri[g, :, K.R_NEED] != 0
+        return self.S.ri[g, :, K.RI_NEED] != 0
 
     def frame(self, g: int = 0) -> dict:
         """The current picture of game g (robots x, y, heading; ball; score; aux labels)."""
@@ -280,7 +282,7 @@ class GameBatch:
         for i in range(nf + 1):
             k = self.first + i
             if i < nf:
-                aux[k, 0] = self.S.ri[g, i, K.R_ACTION]
+                aux[k, 0] = self.S.ri[g, i, K.RI_ACTION]
                 aux[k, 1] = self.S.obs_state[g, i]
             else:
                 aux[k, 0] = A.GOALIE

@@ -250,7 +250,7 @@ class SoccerVectorEnv(VectorEnv):
             "tick": b.W.ints[:, I_TICK].copy(),
             "score": np.stack([own, opp], axis=1),
             "goal": b.S.gi[:, K.GI_JS].copy(),
-            "deciding": b.S.ri[:, :, K.R_NEED] != 0,
+            "deciding": b.S.ri[:, :, K.RI_NEED] != 0,
             "seed": b.seeds.copy(),
         }
         mask = np.ones(self.num_envs, np.bool_)

@@ -6,12 +6,11 @@ robot in scene order, player 0) keeps the learning team's fixed goalie code, and
 side is any built-in team of the registry.  A single game is a batch of one: the
 single-game environments and the vector environment call the same kernels.
 
-The kernels reuse the learning team's parts (:mod:`antsoccer.learning.state`,
-:mod:`antsoccer.learning.rewards`, :mod:`antsoccer.behaviors.actions`) and follow
-:func:`antsoccer.teams.braitenberg.decide` line for line where they do what it does (the
-team's picture, touches, when a robot decides again, the immediate reward), so that an
+The kernels call the learning team's own tick (:mod:`antsoccer.teams.learner_tick`: the
+team's picture, touches, when a robot decides again, the immediate reward of a finished
+action, acting), the functions :func:`antsoccer.teams.braitenberg.decide` calls, so an
 environment driven by the built-in learner's decisions replays the built-in learner's
-games exactly (``tests/test_envs.py`` checks this).
+games exactly (``tests/test_envs.py`` checks this) and its paper reward is the team's.
 
 A tick of a game is split in two phases:
 
@@ -32,8 +31,12 @@ Layouts (all per game ``g``; ``NF`` = field players of the learning side):
 - world: stacked :class:`~antsoccer.sim.state.WorldState` arrays (leading axis g);
 - ``team[g]`` float64[N, 2]: own-frame positions of the learning side's robots;
   ``opp[g]`` float64[N, 2]: own-frame positions of the opponents (first ``gi[GI_NO]``);
-- ``gf[g]``: slots ``GF_*``; ``gi[g]``: slots ``GI_*``;
-- ``ri[g]`` int64[NF, RI]: slots ``R_*``; ``rf[g]`` float64[NF, RF]: slots ``RF_*``;
+- ``gf[g]``: slots ``GF_*`` (the first the tick's ``TF_*``); ``gi[g]``: slots ``GI_*`` (the
+  first the tick's ``TI_*``);
+- ``ri[g]`` int64[NF, RI]: slots ``RI_*``; ``rf[g]`` float64[NF, RF]: slots ``RF_*`` (the
+  tick's per-robot layout);
+- ``prm`` float64[LP]: the learner's parameters (:func:`~antsoccer.teams.learner_tick.
+  learner_params`), the decision interval in ticks;
 - ``act_in[g]`` int64[NF]: the macro actions to apply; ``raw_in[g]`` float64[NF, 3];
 - ``obs_state[g]`` int64[NF]; ``obs_vec[g]`` float32[NF, D]; ``reward[g]`` float64[NF].
 """
@@ -46,42 +49,36 @@ from typing import NamedTuple
 import numpy as np
 from numba import literally, njit
 
-from antsoccer.behaviors import actions as A
-from antsoccer.learning.rewards import action_reward, touch_events
-from antsoccer.learning.state import state_of
 from antsoccer.sim.physics import init_world, physics_step
 from antsoccer.sim.sensing import (
     can_kick,
     ego_ball_xy,
     heading,
-    just_scored,
     mirror_heading,
     mirror_sign,
     position,
-    sense_robot_centres,
     team_range,
 )
 from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED, I_TICK, WorldState
 from antsoccer.sim.vec import clip_rad
+from antsoccer.teams import learner_tick as LT
 from antsoccer.teams.dispatch import decide_team
+from antsoccer.teams.learner_tick import (
+    RF_REWARD,
+    RI_ACTION,
+    RI_NEED,
+    RI_PENDING,
+    RI_STATE,
+)
 
-#: the learner's threshold (m in one tick) for "the ball was re-centred"
-BALL_JUMP = 0.1
-
-# per-agent ints
-R_ACTION, R_STATE, R_PENDING, R_LAST, R_KICKED, R_SELF, R_MATE, R_OPP, R_NEED = range(9)
-RI = 9
-# per-agent floats: start distance of the ball to their goal, reward of this step,
-# immediate reward of the last finished action
-RF_START, RF_REWARD, RF_IMMEDIATE = range(3)
-RF = 3
-# per-game floats
-GF_BX, GF_BY, GF_DIST, GF_PREV_BX, GF_PREV_BY = range(5)
+# per-game floats: the tick's TF_* slots (ball, its distance to their goal, last ball)
 GF = 8
-# per-game ints: opponents seen, previous last toucher, ticks of this step, goals for and
-# against in this step, game over, the last just_scored seen
-GI_NO, GI_PREV_LT, GI_TICKS, GI_FOR, GI_AGAINST, GI_DONE, GI_JS = range(7)
+# per-game ints: the tick's TI_* slots (opponents seen, last toucher, the last
+# just_scored seen), then ticks of this step, goals for and against in this step, game over
+GI_NO, GI_JS = LT.TI_NO, LT.TI_JS
+GI_TICKS, GI_FOR, GI_AGAINST, GI_DONE = range(LT.TI, LT.TI + 4)
 GI = 8
+RI, RF = LT.RI, LT.RF
 
 REWARD_PAPER, REWARD_GOALS = 0, 1
 
@@ -97,17 +94,11 @@ class EnvParams(NamedTuple):
     side: int  #: the learning side: 0 West, 1 East
     opponent: int  #: compiled team id of the other side (antsoccer.teams.dispatch)
     raw: bool  #: raw control (heading, speed, kick) instead of macro actions
-    learner_rule: bool  #: decide as the learner does (state change, kick done, goal, interval)
-    interval: int  #: ticks between decisions (the decision interval)
-    on_change: bool  #: learner rule: decide again when the state changes
+    learner_rule: bool  #: decide as the learner does (state change, kick done, goal,
+    #: interval; the rule itself is in ``prm``), else every interval and at a goal
     reward_mode: int  #: REWARD_PAPER or REWARD_GOALS
     rows: int  #: GD rows
     cols: int  #: GD columns
-    touch_margin: float  #: m beyond contact that counts as a touch
-    progress: float  #: progress threshold of the immediate reward (m)
-    immediate: float  #: I
-    delayed: float  #: D (reward per goal scored, minus per goal conceded)
-    require_touch: bool  #: immediate rewards only for the robot's own ball play
     vec_obs: bool  #: fill the continuous observation
 
 
@@ -160,16 +151,10 @@ def world_of(W, g):
 @njit(cache=True)
 def new_game(gi, ri, rf):
     """Per-game state of the agents at kick-off (no action yet: everyone decides)."""
-    for i in range(ri.shape[0]):
-        for j in range(RI):
-            ri[i, j] = 0
-        ri[i, R_ACTION] = -1
-        ri[i, R_STATE] = -1
-        for j in range(RF):
-            rf[i, j] = 0.0
+    LT.new_game(ri, rf)
     for j in range(GI):
         gi[j] = 0
-    gi[GI_PREV_LT] = -1
+    gi[LT.TI_PREV_LT] = -1
 
 
 @njit(cache=True)
@@ -185,105 +170,42 @@ def sense(st, ph, ep, prm, team, opp, gf, gi, ri, rf, obs_state, final):
     tick = st.ints[I_TICK]
     if tick == 0:
         new_game(gi, ri, rf)
-    sgn = mirror_sign(ph, first)
-    L = ph.half_length
-    # the team's picture, own frame (as the learning team builds it)
-    n_m, n_o = sense_robot_centres(st, ph, first, team, opp)
-    see = tick > 0
-    px, py = position(st, first)
-    for j in range(n_o):
-        opp[j, 0] = sgn * (px + opp[j, 0])
-        opp[j, 1] = sgn * (py + opp[j, 1])
-    for i in range(n):
-        x, y = position(st, first + i)
-        team[i, 0] = sgn * x
-        team[i, 1] = sgn * y
-    gi[GI_NO] = n_o
-    ebx, eby = ego_ball_xy(st, first)
-    bx = sgn * (px + ebx)
-    by = sgn * (py + eby)
-    dist_goal = math.hypot(L - bx, by)
-    gf[GF_BX] = bx
-    gf[GF_BY] = by
-    gf[GF_DIST] = dist_goal
-    # events of the last tick
-    rebase = tick == 0
-    jx = bx - gf[GF_PREV_BX]
-    jy = by - gf[GF_PREV_BY]
-    if jx * jx + jy * jy > BALL_JUMP * BALL_JUMP:
-        rebase = True
-    gf[GF_PREV_BX] = bx
-    gf[GF_PREV_BY] = by
-    lt, new_lt, reach2, n_touching, opp_touch = touch_events(
-        st, ph, side, first, n, team, n_o, opp, see, bx, by, gi[GI_PREV_LT],
-        ep.touch_margin)
-    gi[GI_PREV_LT] = lt
-    js = just_scored(st, ph, first)
-    gi[GI_JS] = js
+    js = LT.sense(st, ph, side, first, n, prm, team, opp, gf, gi, ri, rf)
     if js != 0:
         if js > 0:
             gi[GI_FOR] += 1
         else:
             gi[GI_AGAINST] += 1
         for i in range(nf):
-            ri[i, R_PENDING] = 0  # an action ended by a goal earns only the goal's reward
+            ri[i, RI_PENDING] = 0  # an action ended by a goal earns only the goal's reward
             if ep.reward_mode == REWARD_PAPER:
-                rf[i, RF_REWARD] += ep.delayed * js
+                rf[i, RF_REWARD] += prm[LT.L_D] * js
     if ep.reward_mode == REWARD_GOALS and js != 0:
         for i in range(nf):
             rf[i, RF_REWARD] += js
     any_need = False
     for i in range(nf):
-        k = first + i
-        dx = team[i, 0] - bx
-        dy = team[i, 1] - by
-        me_touch = dx * dx + dy * dy < reach2 or new_lt == k
-        if me_touch:
-            ri[i, R_SELF] = 1
-        if n_touching > (1 if me_touch else 0):
-            ri[i, R_MATE] = 1
-        if opp_touch:
-            ri[i, R_OPP] = 1
-        if rebase:
-            rf[i, RF_START] = dist_goal
-        act = ri[i, R_ACTION]
-        due = tick - ri[i, R_LAST] >= ep.interval
         s_now = -1
         if ep.learner_rule:
-            s_now = state_of(bx, by, team, n, i, see, opp, n_o, L, ph.half_width, ep.rows,
-                             ep.cols)
+            s_now = LT.robot_state(st, ph, i, n, team, opp, gf, gi, ep.rows, ep.cols)
             obs_state[i] = s_now
-            changed = s_now != ri[i, R_STATE] and ep.on_change
-            need = act < 0 or changed or ri[i, R_KICKED] != 0 or due or js != 0
-        else:  # the state is needed only when someone decides (filled below)
-            need = act < 0 or due or js != 0
-        need = need or final
+        # (without the learner rule the state is needed only when someone decides: below)
+        need = LT.decision_due(prm, ri, i, s_now, tick, js) or final
         if need:
-            if ri[i, R_PENDING] != 0:
-                progress = rf[i, RF_START] - dist_goal
-                r = action_reward(progress, ep.progress, ri[i, R_SELF] != 0,
-                                  ri[i, R_MATE] != 0, ri[i, R_OPP] != 0, ep.immediate,
-                                  ep.require_touch)
-                rf[i, RF_IMMEDIATE] = r
+            if ri[i, RI_PENDING] != 0:
+                r = LT.finished_reward(prm, ri, rf, i, gf)
                 if ep.reward_mode == REWARD_PAPER:
                     rf[i, RF_REWARD] += r
-            ri[i, R_STATE] = s_now
-            ri[i, R_PENDING] = 1
-            ri[i, R_LAST] = tick
-            ri[i, R_SELF] = 0
-            ri[i, R_MATE] = 0
-            ri[i, R_OPP] = 0
-            rf[i, RF_START] = dist_goal
-            ri[i, R_NEED] = 1
+            LT.start_action(ri, rf, i, s_now, tick, gf)
+            ri[i, RI_NEED] = 1
             any_need = True
         else:
-            ri[i, R_NEED] = 0
+            ri[i, RI_NEED] = 0
     if any_need and not ep.learner_rule:
         for i in range(nf):
-            s_now = state_of(bx, by, team, n, i, see, opp, n_o, L, ph.half_width, ep.rows,
-                             ep.cols)
+            s_now = LT.robot_state(st, ph, i, n, team, opp, gf, gi, ep.rows, ep.cols)
             obs_state[i] = s_now
-            ri[i, R_STATE] = s_now
+            ri[i, RI_STATE] = s_now
     return any_need
 
 
@@ -293,39 +215,18 @@ def act(st, ph, ep, prm, team, opp, gf, gi, ri, raw_in, aux):
     first, stop = team_range(ph, ep.side)
     n = stop - first
     goalie_i = n - 1
-    see = st.ints[I_TICK] > 0
-    n_o = gi[GI_NO]
-    bx = gf[GF_BX]
-    by = gf[GF_BY]
     for i in range(n):
+        if i == goalie_i or not ep.raw:
+            LT.act(st, ph, first, n, i, prm, team, opp, gf, gi, ri, aux)
+            continue
+        # raw commands go to the robot as given (heading in the team's frame)
         k = first + i
-        hdg = mirror_heading(ph, k, heading(st, k))
-        h = 0.0
-        sp = 0.0
-        if i == goalie_i:
-            fx, fy, want = A.goalie(team[i, 0], team[i, 1], bx, by, hdg, prm, ph)
-            aux[k, 0] = A.GOALIE
-        elif ep.raw:
-            h = clip_rad(raw_in[i, 0])
-            sp = min(1.0, max(0.0, raw_in[i, 1]))
-            fx = 0.0
-            fy = 0.0
-            want = raw_in[i, 2] > 0.5
-            aux[k, 0] = -1
-        else:
-            fx, fy, want = A.field_player(ri[i, R_ACTION], i, team, n, goalie_i, see, opp, n_o,
-                                          bx, by, hdg, prm, ph)
-            aux[k, 0] = ri[i, R_ACTION]
-        if i != goalie_i and ep.raw:
-            # raw commands go to the robot as given (heading in the team's frame)
-            st.commands[k, C_HEADING] = mirror_heading(ph, k, h)
-            st.commands[k, C_SPEED] = sp
-        else:
-            A.drive_along(st, ph, k, fx, fy)
-        kick = want and can_kick(st, ph, k)
+        st.commands[k, C_HEADING] = mirror_heading(ph, k, clip_rad(raw_in[i, 0]))
+        st.commands[k, C_SPEED] = min(1.0, max(0.0, raw_in[i, 1]))
+        aux[k, 0] = -1
+        kick = raw_in[i, 2] > 0.5 and can_kick(st, ph, k)
         st.commands[k, C_KICK] = 1.0 if kick else 0.0
-        if i != goalie_i:
-            ri[i, R_KICKED] = 1 if kick else 0
+        ri[i, LT.RI_KICKED] = 1 if kick else 0
 
 
 @njit(cache=True)
@@ -382,8 +283,8 @@ def game_advance(st, ph, spots, ep, prm, of, oi, aux, mates, opps, team, opp, gf
     ``ep.opponent`` as a compile-time constant (see :func:`batch_step`)."""
     nf = ri.shape[0]
     for i in range(nf):
-        if ri[i, R_NEED] != 0:
-            ri[i, R_ACTION] = act_in[i]
+        if ri[i, RI_NEED] != 0:
+            ri[i, RI_ACTION] = act_in[i]
         rf[i, RF_REWARD] = 0.0
     gi[GI_TICKS] = 0
     gi[GI_FOR] = 0

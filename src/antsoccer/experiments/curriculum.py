@@ -112,6 +112,7 @@ def play_chunk(combo: str, seed: int, spec_dict: dict, ckpt: Checkpoint | None,
     Runs in worker processes and on Ray workers: arguments and results are plain data.
     """
     from antsoccer.teams.braitenberg import LearningTeam
+    from antsoccer.training import play_game
 
     spec = UnitSpec.from_dict(spec_dict)
     team = LearningTeam(spec.learner_config())
@@ -129,7 +130,8 @@ def play_chunk(combo: str, seed: int, spec_dict: dict, ckpt: Checkpoint | None,
         gseed = game_seed(combo, seed, index)
         record = g >= n_stage - FORMATION_GAMES
         t0 = time.perf_counter()
-        result = team.play(opponent, seed=gseed, side=spec.side, config=match, record=record)
+        result = play_game(team, opponent, seed=gseed, side=spec.side, config=match,
+                           record=record)
         wall = time.perf_counter() - t0
         own, opp = ((result.west_goals, result.east_goals) if side == 0
                     else (result.east_goals, result.west_goals))

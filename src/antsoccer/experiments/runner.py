@@ -85,8 +85,9 @@ def warm_up() -> None:
     they all load it from the cache instead of compiling it side by side."""
     from antsoccer.config import MatchConfig, RulesConfig
     from antsoccer.teams.braitenberg import LearningTeam
+    from antsoccer.training import play_game
 
-    LearningTeam().play("null", seed=0, config=MatchConfig(rules=RulesConfig(length_s=0.1)))
+    play_game(LearningTeam(), "null", seed=0, config=MatchConfig(rules=RulesConfig(length_s=0.1)))
 
 
 def make_executor(kind: str, workers: int, address: str | None = None):

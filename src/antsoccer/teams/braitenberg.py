@@ -18,89 +18,88 @@ it).  All of it runs compiled inside the game loop; nothing allocates per tick.
 
 ``aux[k, 0]`` = current action id (0..4, goalie 5), ``aux[k, 1]`` = current state index.
 
+Sensing, deciding when, the immediate reward and acting are the compiled functions of
+:mod:`antsoccer.teams.learner_tick`, which the environments call too; the Q(lambda) step
+and the delayed rewards stay here.
+
 Python side: :class:`LearningTeam` holds the memory; ``team.memory(...)`` goes to
-:class:`~antsoccer.match.Game`; ``team.table`` is a live view of the Q table; ``freeze``
-plays without learning (the table is not changed; the decision rule, exploration
-schedule included, is the same: set K = 0 for purely greedy play).  ``config.forced_action >= 0``
-makes every field player run that action (debugging; no learning).
+:class:`~antsoccer.match.Game` (:func:`antsoccer.training.play_game` plays one game);
+``team.table`` is a live view of the Q table; ``freeze`` plays without learning (the table
+is not changed; the decision rule, exploration schedule included, is the same: set K = 0
+for purely greedy play).  ``config.forced_action >= 0`` makes every field player run that
+action (debugging; no learning).
 
 Memory layout (all offsets are also stored in ``imem``'s header, so the kernel and any
-reader agree):
+reader agree); the per-robot and per-team blocks are the layout of
+:mod:`antsoccer.teams.learner_tick`, which the environments use too:
 
 fmem float64:
-  [0, N_PARAMS)          behaviour parameters, slots ``actions.P_*``
-  [F_K ... F_D]          learning parameters (slots ``F_*`` below)
-  F_PREV_BX, F_PREV_BY   ball position (own frame) on the previous tick
+  [0, LT.LP)             behaviour and learning parameters (slots ``actions.P_*``,
+                         ``learner_tick.L_*``; the decision interval in ms)
   F_REWARD_SUM, F_REWARD_N  sum and count of immediate rewards this game (diagnostics)
+  [F_TEAM, +LT.TF)       per-team state of the tick (``learner_tick.TF_*``)
+  [F_DIAG, +30)          immediate rewards per (closest, action): sums, then counts
   [imem[IM_OFF_Q], +S*A)        the Q table, entry s * 5 + a
   [imem[IM_OFF_E], +NMAX*S*A)   eligibility traces, one block of S*A per robot
-  [imem[IM_OFF_RF], +NMAX*RF)   per-robot floats (slot RF_START: ball distance to their
-                                goal when the current action started)
+  [imem[IM_OFF_RF], +NMAX*RF)   per-robot floats, [NMAX, RF] (``learner_tick.RF_*``)
 imem int64:
   header slots ``IM_*`` (layout version, sizes, flags, rng state, offsets, counters)
-  [imem[IM_OFF_RI], +NMAX*RI)   per-robot ints (slots ``RI_*``)
+  [I_TEAM, +LT.TI)              per-team state of the tick (``learner_tick.TI_*``)
+  [imem[IM_OFF_RI], +NMAX*RI)   per-robot ints, [NMAX, RI] (``learner_tick.RI_*``)
   [imem[IM_OFF_HIST], +NMAX*HS) per-robot history ring buffers (flat entries s * 5 + a)
 """
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numba import njit
 
-from antsoccer.behaviors import actions as A
 from antsoccer.config import MAX_TEAM_SIZE
 from antsoccer.errors import ConfigError
 from antsoccer.learning import qlambda as QL
 from antsoccer.learning.config import LearnerConfig
-from antsoccer.learning.rewards import action_reward, apply_delayed, history_push, touch_events
-from antsoccer.learning.state import state_of
+from antsoccer.learning.rewards import apply_delayed, history_push
 from antsoccer.learning.table import ExperienceTable
-from antsoccer.sim.sensing import (
-    can_kick,
-    ego_ball_xy,
-    heading,
-    just_scored,
-    mirror_heading,
-    mirror_sign,
-    position,
-    sense_robot_centres,
-    team_range,
-    time_ms,
-)
-from antsoccer.sim.state import C_KICK, I_TICK
+from antsoccer.sim.sensing import team_range, time_ms
+from antsoccer.sim.state import I_TICK
+from antsoccer.teams import learner_tick as LT
 
-LAYOUT_VERSION = 1
+LAYOUT_VERSION = 2
 N_ACT = QL.N_ACTIONS
 NMAX = MAX_TEAM_SIZE  # robots a memory can serve (any team size up to this)
 
-# learning parameter slots in fmem (after the behaviour block)
-(F_K, F_TAU, F_ALPHA, F_GAMMA, F_LAMBDA, F_REPLACING, F_PROB_EPS, F_INTERVAL_MS,
- F_PROGRESS, F_TOUCH_MARGIN, F_I, F_D, F_PREV_BX, F_PREV_BY, F_REWARD_SUM,
- F_REWARD_N, F_REQUIRE_TOUCH, F_ON_CHANGE) = range(A.N_PARAMS, A.N_PARAMS + 18)
+# fmem slots after the learner's parameters (fmem[:LT.LP], slots LT.L_*)
+F_REWARD_SUM, F_REWARD_N = LT.LP, LT.LP + 1
+F_TEAM = 48  # LT.TF slots: the per-team state of the tick (LT.TF_*)
 F_DIAG = 64  # 2 x 15 slots: sum and count of immediate rewards per (closest, action)
 F_HEADER = 128
 
 # imem header slots
 (IM_VERSION, IM_NS, IM_ROWS, IM_COLS, IM_HS, IM_NMAX, IM_FREEZE, IM_FORCED, IM_RNG,
- IM_PREV_LT, IM_GAMES, IM_OFF_Q, IM_OFF_E, IM_OFF_RF, IM_OFF_RI, IM_OFF_HIST,
+ IM_FREE, IM_GAMES, IM_OFF_Q, IM_OFF_E, IM_OFF_RF, IM_OFF_RI, IM_OFF_HIST,
  IM_DECISIONS, IM_EXPLORED, IM_UPDATES, IM_GOAL_REWARDS) = range(20)
+I_TEAM = 20  # LT.TI slots: the per-team state of the tick (LT.TI_*)
 IM_ACTION_COUNT = 24  # 6 slots: decisions per action (5 = goalie, unused) this game
 I_HEADER = 32
 
-# per-robot ints
-RI_ACTION, RI_STATE, RI_PENDING, RI_LAST_MS, RI_KICKED, RI_SELF_TOUCH, RI_MATE_TOUCH, \
-    RI_OPP_TOUCH, RI_HEAD, RI_COUNT = range(10)
-RI = 10
-# per-robot floats
-RF_START = 0
-RF = 1
-
-BALL_JUMP = 0.1  # m in one tick: only a reset moves the ball this far (max 0.025 m/tick)
+# per-robot blocks: imem[IM_OFF_RI:][:NMAX * RI] and fmem[IM_OFF_RF:][:NMAX * RF], viewed
+# as [NMAX, RI] / [NMAX, RF] (slots LT.RI_* / LT.RF_*)
+RI = LT.RI
+RF = LT.RF
 
 
 # -- the compiled kernel --------------------------------------------------------------
+
+
+@njit(cache=True)
+def _blocks(fmem, imem):
+    """Views of the shared tick layout: ri [NMAX, RI], rf [NMAX, RF], tf [TF], ti [TI]."""
+    nmax = imem[IM_NMAX]
+    ori = imem[IM_OFF_RI]
+    orf = imem[IM_OFF_RF]
+    ri = imem[ori:ori + nmax * RI].reshape((nmax, RI))
+    rf = fmem[orf:orf + nmax * RF].reshape((nmax, RF))
+    return ri, rf, fmem[F_TEAM:F_TEAM + LT.TF], imem[I_TEAM:I_TEAM + LT.TI]
 
 
 @njit(cache=True)
@@ -112,14 +111,9 @@ def _new_game(fmem, imem):
     oe = imem[IM_OFF_E]
     for i in range(nmax * sa):
         fmem[oe + i] = 0.0
-    ori = imem[IM_OFF_RI]
-    for i in range(nmax):
-        b = ori + i * RI
-        for j in range(RI):
-            imem[b + j] = 0
-        imem[b + RI_ACTION] = -1
-        imem[b + RI_STATE] = -1
-    imem[IM_PREV_LT] = -1
+    ri, rf, tf, ti = _blocks(fmem, imem)
+    LT.new_game(ri, rf)
+    ti[LT.TI_PREV_LT] = -1
     imem[IM_DECISIONS] = 0
     imem[IM_EXPLORED] = 0
     imem[IM_UPDATES] = 0
@@ -141,8 +135,6 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
     if st.ints[I_TICK] == 0:
         _new_game(fmem, imem)
     t_ms = time_ms(st, ph)
-    sgn = mirror_sign(ph, first)
-    L = ph.half_length
     ns = imem[IM_NS]
     sa = ns * N_ACT
     rows = imem[IM_ROWS]
@@ -150,137 +142,67 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
     hs = imem[IM_HS]
     oq = imem[IM_OFF_Q]
     oe = imem[IM_OFF_E]
-    orf = imem[IM_OFF_RF]
-    ori = imem[IM_OFF_RI]
     oh = imem[IM_OFF_HIST]
     forced = imem[IM_FORCED]
     learning = imem[IM_FREEZE] == 0 and forced < 0
     q = fmem[oq:oq + sa]
+    ri, rf, tf, ti = _blocks(fmem, imem)
 
-    # -- the team's picture, own frame: opponents from the first robot's sensors, every
-    #    robot's own position from its own sensor (teammates are seen from tick 1 on)
-    n_m, n_o = sense_robot_centres(st, ph, first, mates, opps)
-    see = st.ints[I_TICK] > 0
-    px, py = position(st, first)
-    for j in range(n_o):
-        opps[j, 0] = sgn * (px + opps[j, 0])
-        opps[j, 1] = sgn * (py + opps[j, 1])
-    for i in range(n):
-        x, y = position(st, first + i)
-        mates[i, 0] = sgn * x
-        mates[i, 1] = sgn * y
-    ebx, eby = ego_ball_xy(st, first)
-    bx = sgn * (px + ebx)
-    by = sgn * (py + eby)
-    dist_goal = math.hypot(L - bx, by)
-
-    # -- events of the last tick
-    rebase = st.ints[I_TICK] == 0
-    jx = bx - fmem[F_PREV_BX]
-    jy = by - fmem[F_PREV_BY]
-    if jx * jx + jy * jy > BALL_JUMP * BALL_JUMP:
-        rebase = True  # the ball was re-centred: progress restarts from here
-    fmem[F_PREV_BX] = bx
-    fmem[F_PREV_BY] = by
-    # touches: the last toucher changed, or a robot is in contact with the ball
-    lt, new_lt, reach2, n_touching, opp_touch = touch_events(
-        st, ph, side, first, n, mates, n_o, opps, see, bx, by, imem[IM_PREV_LT],
-        fmem[F_TOUCH_MARGIN])
-    imem[IM_PREV_LT] = lt
-    js = just_scored(st, ph, first)
+    # the team's picture and the last tick's events (shared with the environments)
+    js = LT.sense(st, ph, side, first, n, fmem, mates, opps, tf, ti, ri, rf)
     goalie_i = n - 1
     n_field = n - 1
 
     if js != 0:
         for i in range(n_field):
-            b = ori + i * RI
             if learning:
-                apply_delayed(q, imem[oh + i * hs:oh + (i + 1) * hs], hs, imem[b + RI_HEAD],
-                              imem[b + RI_COUNT], float(js), fmem[F_D], fmem[F_ALPHA])
+                apply_delayed(q, imem[oh + i * hs:oh + (i + 1) * hs], hs, ri[i, LT.RI_HEAD],
+                              ri[i, LT.RI_COUNT], float(js), fmem[LT.L_D], fmem[LT.L_ALPHA])
                 imem[IM_GOAL_REWARDS] += 1
                 for e in range(sa):
                     fmem[oe + i * sa + e] = 0.0
-            imem[b + RI_COUNT] = 0
-            imem[b + RI_HEAD] = 0
-            imem[b + RI_PENDING] = 0
+            ri[i, LT.RI_COUNT] = 0
+            ri[i, LT.RI_HEAD] = 0
+            ri[i, LT.RI_PENDING] = 0
 
-    eps = QL.epsilon_at(fmem[F_K], t_ms / 1000.0, fmem[F_TAU])
+    eps = QL.epsilon_at(fmem[LT.L_K], t_ms / 1000.0, fmem[LT.L_TAU])
 
     for i in range(n):
         k = first + i
-        s_now = state_of(bx, by, mates, n, i, see, opps, n_o, L, ph.half_width, rows, cols)
-        hdg = mirror_heading(ph, k, heading(st, k))
-        if i == goalie_i:
-            fx, fy, want = A.goalie(mates[i, 0], mates[i, 1], bx, by, hdg, fmem, ph)
-            aux[k, 0] = A.GOALIE
-        else:
-            b = ori + i * RI
-            dx = mates[i, 0] - bx
-            dy = mates[i, 1] - by
-            me_touch = dx * dx + dy * dy < reach2 or new_lt == k
-            if me_touch:
-                imem[b + RI_SELF_TOUCH] = 1
-            if n_touching > (1 if me_touch else 0):
-                imem[b + RI_MATE_TOUCH] = 1
-            if opp_touch:
-                imem[b + RI_OPP_TOUCH] = 1
-            if rebase:
-                fmem[orf + i * RF + RF_START] = dist_goal
-            act = imem[b + RI_ACTION]
-            changed = s_now != imem[b + RI_STATE] and fmem[F_ON_CHANGE] != 0.0
-            redecide = (act < 0 or changed or imem[b + RI_KICKED] != 0
-                        or t_ms - imem[b + RI_LAST_MS] >= fmem[F_INTERVAL_MS] or js != 0)
-            if redecide:
-                if forced >= 0:
-                    a2 = forced
-                    explored = False
-                else:
-                    a2, explored = QL.choose(q, s_now, N_ACT, eps, imem, IM_RNG)
-                if learning:
-                    if imem[b + RI_PENDING] != 0:
-                        progress = fmem[orf + i * RF + RF_START] - dist_goal
-                        r = action_reward(progress, fmem[F_PROGRESS],
-                                          imem[b + RI_SELF_TOUCH] != 0,
-                                          imem[b + RI_MATE_TOUCH] != 0,
-                                          imem[b + RI_OPP_TOUCH] != 0, fmem[F_I],
-                                          fmem[F_REQUIRE_TOUCH] != 0.0)
-                        fmem[F_REWARD_SUM] += r
-                        fmem[F_REWARD_N] += 1.0
-                        dslot = ((imem[b + RI_STATE] // 3) % 3) * N_ACT + act
-                        fmem[F_DIAG + dslot] += r
-                        fmem[F_DIAG + 15 + dslot] += 1.0
-                        QL.watkins_update(q, fmem[oe + i * sa:oe + (i + 1) * sa],
-                                          imem[b + RI_STATE], act, r, s_now, a2,
-                                          fmem[F_ALPHA], fmem[F_GAMMA], fmem[F_LAMBDA],
-                                          fmem[F_REPLACING] != 0.0, N_ACT)
-                        imem[IM_UPDATES] += 1
-                    head, count = history_push(imem[oh + i * hs:oh + (i + 1) * hs], hs,
-                                               imem[b + RI_HEAD], imem[b + RI_COUNT],
-                                               s_now * N_ACT + a2)
-                    imem[b + RI_HEAD] = head
-                    imem[b + RI_COUNT] = count
-                imem[b + RI_ACTION] = a2
-                imem[b + RI_STATE] = s_now
-                imem[b + RI_PENDING] = 1
-                imem[b + RI_LAST_MS] = t_ms
-                imem[b + RI_SELF_TOUCH] = 0
-                imem[b + RI_MATE_TOUCH] = 0
-                imem[b + RI_OPP_TOUCH] = 0
-                fmem[orf + i * RF + RF_START] = dist_goal
-                imem[IM_DECISIONS] += 1
-                imem[IM_ACTION_COUNT + a2] += 1
-                if explored:
-                    imem[IM_EXPLORED] += 1
-                act = a2
-            fx, fy, want = A.field_player(act, i, mates, n, goalie_i, see, opps, n_o, bx, by,
-                                          hdg, fmem, ph)
-            aux[k, 0] = act
+        s_now = LT.robot_state(st, ph, i, n, mates, opps, tf, ti, rows, cols)
+        if i != goalie_i and LT.decision_due(fmem, ri, i, s_now, t_ms, js):
+            if forced >= 0:
+                a2 = forced
+                explored = False
+            else:
+                a2, explored = QL.choose(q, s_now, N_ACT, eps, imem, IM_RNG)
+            act = ri[i, LT.RI_ACTION]
+            if learning:
+                if ri[i, LT.RI_PENDING] != 0:
+                    r = LT.finished_reward(fmem, ri, rf, i, tf)
+                    fmem[F_REWARD_SUM] += r
+                    fmem[F_REWARD_N] += 1.0
+                    dslot = ((ri[i, LT.RI_STATE] // 3) % 3) * N_ACT + act
+                    fmem[F_DIAG + dslot] += r
+                    fmem[F_DIAG + 15 + dslot] += 1.0
+                    QL.watkins_update(q, fmem[oe + i * sa:oe + (i + 1) * sa],
+                                      ri[i, LT.RI_STATE], act, r, s_now, a2,
+                                      fmem[LT.L_ALPHA], fmem[LT.L_GAMMA],
+                                      fmem[LT.L_LAMBDA], fmem[LT.L_REPLACING] != 0.0, N_ACT)
+                    imem[IM_UPDATES] += 1
+                head, count = history_push(imem[oh + i * hs:oh + (i + 1) * hs], hs,
+                                           ri[i, LT.RI_HEAD], ri[i, LT.RI_COUNT],
+                                           s_now * N_ACT + a2)
+                ri[i, LT.RI_HEAD] = head
+                ri[i, LT.RI_COUNT] = count
+            LT.start_action(ri, rf, i, s_now, t_ms, tf)
+            ri[i, LT.RI_ACTION] = a2
+            imem[IM_DECISIONS] += 1
+            imem[IM_ACTION_COUNT + a2] += 1
+            if explored:
+                imem[IM_EXPLORED] += 1
+        LT.act(st, ph, first, n, i, fmem, mates, opps, tf, ti, ri, aux)
         aux[k, 1] = s_now
-        A.drive_along(st, ph, k, fx, fy)
-        kick = want and can_kick(st, ph, k)
-        st.commands[k, C_KICK] = 1.0 if kick else 0.0
-        if i != goalie_i:
-            imem[ori + i * RI + RI_KICKED] = 1 if kick else 0
 
 
 # -- the Python side ------------------------------------------------------------------
@@ -307,7 +229,8 @@ class LearningTeam:
 
     - :meth:`memory` -> (fmem, imem) to pass to :class:`~antsoccer.match.Game`
       (``Game("braitenberg", opp, seed, memories=(team.memory(seed=seed), None))``);
-    - :meth:`play` plays one game and counts it;
+    - :meth:`game_done` counts a game played with that memory
+      (:func:`antsoccer.training.play_game` plays one game and counts it);
     - :attr:`table` is a live view of the Q values, :attr:`probabilities` their
       normalisation; :meth:`save` / :meth:`load` write and read table files.
     """
@@ -332,22 +255,7 @@ class LearningTeam:
         im[IM_OFF_RF] = off_rf
         im[IM_OFF_RI] = off_ri
         im[IM_OFF_HIST] = off_hist
-        f = self.fmem
-        f[: A.N_PARAMS] = A.params_from(c)
-        f[F_K] = c.exploration_k
-        f[F_TAU] = c.exploration_tau_s
-        f[F_ALPHA] = c.alpha
-        f[F_GAMMA] = c.gamma
-        f[F_LAMBDA] = c.lam
-        f[F_REPLACING] = 1.0 if c.replacing_traces else 0.0
-        f[F_PROB_EPS] = c.prob_eps
-        f[F_INTERVAL_MS] = c.decision_interval_s * 1000.0
-        f[F_PROGRESS] = c.progress_threshold
-        f[F_TOUCH_MARGIN] = c.touch_margin
-        f[F_I] = c.immediate_reward
-        f[F_D] = c.delayed_reward
-        f[F_REQUIRE_TOUCH] = 1.0 if c.require_touch else 0.0
-        f[F_ON_CHANGE] = 1.0 if c.redecide_on_state_change else 0.0
+        self.fmem[: LT.LP] = LT.learner_params(c)  # the team's clock: ms of game time
         QL.seed_rng(self.imem, IM_RNG, 0)
         if table is not None:
             self.set_table(table)
@@ -410,23 +318,11 @@ class LearningTeam:
         _new_game(self.fmem, self.imem)
         return self.fmem, self.imem
 
-    def play(self, opponent="empty", seed: int = 0, side: str = "west", config=None,
-             record: bool = False):
-        """Play one game against ``opponent`` (a registry name); returns the GameResult."""
-        from antsoccer.match import Game
-
-        s = 0 if side == "west" else 1
-        if side not in ("west", "east"):
-            raise ConfigError(f"side must be 'west' or 'east', got {side!r}")
-        teams = ("braitenberg", opponent) if s == 0 else (opponent, "braitenberg")
-        mems = [None, None]
-        mems[s] = self.memory(None, s, seed)
-        game = Game(teams[0], teams[1], seed, config, memories=tuple(mems))
-        result = game.run(record=record)
+    def game_done(self) -> None:
+        """Count one game played with :meth:`memory` (not when frozen or forced)."""
         if not self.freeze and self.config.forced_action < 0:
             self.games_played += 1
             self.imem[IM_GAMES] = self.games_played
-        return result
 
     def stats(self) -> dict:
         """Counters of the last game (decisions, explorations, updates, rewards)."""

@@ -1,0 +1,256 @@
+"""One tick of the learner, shared by the learning team and the environments.
+
+The learning team (:func:`antsoccer.teams.braitenberg.decide`) and the environment kernels
+(:mod:`antsoccer.envs.kernels`) call these compiled functions, so a change to how the
+learner senses, decides, rewards or acts is made once, and the environment's paper reward
+is the team's by construction.  What stays with each caller: the team's Q(lambda) step
+and delayed rewards (:mod:`antsoccer.learning.qlambda`, :mod:`antsoccer.learning.rewards`),
+the environment's reward modes and batching.
+
+A tick, for a team of ``n`` robots ``first..first+n-1`` (the last, player 0, the goalie):
+
+1. :func:`sense` -- the team's picture in its own frame, the last tick's events (touches,
+   a re-centred ball, a goal), noted per field player;
+2. for each field player, :func:`decision_due`; when due, :func:`finished_reward` pays
+   the action that ends (if one is pending) and :func:`start_action` starts the next;
+3. :func:`act` -- every robot runs its current action (the goalie its fixed code).
+
+Layouts (one for both callers):
+
+- ``lp`` float64[>= LP]: the learner's parameters, slots ``L_*`` after the behaviour
+  block (slots ``actions.P_*``); made by :func:`learner_params`.  The team's ``fmem``
+  starts with it; the environment's ``prm`` is one.
+- ``ri`` int64[n_field, RI] / ``rf`` float64[n_field, RF]: per-field-player state (slots
+  ``RI_*`` / ``RF_*``); the team views them out of its flat ``imem`` / ``fmem``.
+- ``tf`` float64[>= TF] / ``ti`` int64[>= TI]: per-team state of this tick (slots
+  ``TF_*`` / ``TI_*``), likewise a view for the team, the first slots of the env's
+  ``gf`` / ``gi``.
+- ``mates`` float64[>= n, >= 2] / ``opps`` float64[>= n_o, >= 2]: own-frame positions (m).
+
+Time: ``now`` and ``lp[L_INTERVAL]`` share one unit, the caller's clock (the team counts
+ms of game time, the environment ticks), and ``ri[:, RI_LAST]`` holds ``now`` at the
+robot's last decision.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from antsoccer.behaviors import actions as A
+from antsoccer.learning.rewards import action_reward, touch_events
+from antsoccer.learning.state import state_of
+from antsoccer.sim.sensing import (
+    can_kick,
+    ego_ball_xy,
+    heading,
+    just_scored,
+    mirror_heading,
+    mirror_sign,
+    position,
+    sense_robot_centres,
+)
+from antsoccer.sim.state import C_KICK, I_TICK
+
+# -- the learner's parameter slots (after the behaviour block) ---------------------------
+(L_K, L_TAU, L_ALPHA, L_GAMMA, L_LAMBDA, L_REPLACING, L_PROB_EPS, L_INTERVAL, L_PROGRESS,
+ L_TOUCH_MARGIN, L_I, L_D, L_REQUIRE_TOUCH, L_ON_CHANGE, L_ON_KICK) = range(
+    A.N_PARAMS, A.N_PARAMS + 15)
+LP = A.N_PARAMS + 15
+
+# -- per field player: ints (slots RI_*) and floats (slots RF_*) --------------------------
+# current action (-1: none yet) and the state it started in; a finished action is owed its
+# immediate reward; clock of the last decision; kicked in the last tick; touches during the
+# action (self, a teammate, an opponent); history ring head and count (the team's);
+# decides at this tick (the env's)
+(RI_ACTION, RI_STATE, RI_PENDING, RI_LAST, RI_KICKED, RI_SELF_TOUCH, RI_MATE_TOUCH,
+ RI_OPP_TOUCH, RI_HEAD, RI_COUNT, RI_NEED) = range(11)
+RI = 11
+# ball distance (m) to the opponent goal when the action started; reward of this env step
+# (the env's); immediate reward of the last finished action
+RF_START, RF_REWARD, RF_IMMEDIATE = range(3)
+RF = 3
+
+# -- per team, this tick --------------------------------------------------------------------
+# ball (own frame, m), its distance to the opponent goal (m), the ball on the last tick
+TF_BX, TF_BY, TF_DIST, TF_PREV_BX, TF_PREV_BY = range(5)
+TF = 5
+# opponents seen, the last toucher seen (-1 none), just_scored (+1 for, -1 against, 0)
+TI_NO, TI_PREV_LT, TI_JS = range(3)
+TI = 3
+
+BALL_JUMP = 0.1  # m in one tick: only a reset moves the ball this far (max 0.025 m/tick)
+
+
+def learner_params(cfg, interval: float | None = None, on_kick: bool = True,
+                   on_change: bool | None = None) -> np.ndarray:
+    """float64[LP]: the behaviour and learning parameters of a LearnerConfig.
+
+    ``interval`` (the caller's clock unit) defaults to the config's decision interval in
+    ms (the team's clock); ``on_kick`` / ``on_change``: decide again when the robot's kick
+    is done / its state changes (``on_change`` defaults to the config's)."""
+    p = np.zeros(LP)
+    p[: A.N_PARAMS] = A.params_from(cfg)
+    p[L_K] = cfg.exploration_k
+    p[L_TAU] = cfg.exploration_tau_s
+    p[L_ALPHA] = cfg.alpha
+    p[L_GAMMA] = cfg.gamma
+    p[L_LAMBDA] = cfg.lam
+    p[L_REPLACING] = 1.0 if cfg.replacing_traces else 0.0
+    p[L_PROB_EPS] = cfg.prob_eps
+    p[L_INTERVAL] = cfg.decision_interval_s * 1000.0 if interval is None else interval
+    p[L_PROGRESS] = cfg.progress_threshold
+    p[L_TOUCH_MARGIN] = cfg.touch_margin
+    p[L_I] = cfg.immediate_reward
+    p[L_D] = cfg.delayed_reward
+    p[L_REQUIRE_TOUCH] = 1.0 if cfg.require_touch else 0.0
+    change = cfg.redecide_on_state_change if on_change is None else on_change
+    p[L_ON_CHANGE] = 1.0 if change else 0.0
+    p[L_ON_KICK] = 1.0 if on_kick else 0.0
+    return p
+
+
+@njit(cache=True)
+def new_game(ri, rf):
+    """Per-robot state at kick-off: no action yet (everyone decides), nothing pending."""
+    for i in range(ri.shape[0]):
+        for j in range(ri.shape[1]):
+            ri[i, j] = 0
+        ri[i, RI_ACTION] = -1
+        ri[i, RI_STATE] = -1
+        for j in range(rf.shape[1]):
+            rf[i, j] = 0.0
+
+
+@njit(cache=True)
+def sense(st, ph, side, first, n, lp, mates, opps, tf, ti, ri, rf):
+    """The start of a tick: the team's picture and the last tick's events.
+
+    Fills mates[:n] (every robot's own position), opps[:n_o] (seen from the first robot),
+    ``tf[TF_BX, TF_BY, TF_DIST]``, ``ti[TI_NO, TI_JS]``; notes touches in each field
+    player's ``ri`` and restarts its ``rf[RF_START]`` when the ball was re-centred.
+    ``tf[TF_PREV_*]`` and ``ti[TI_PREV_LT]`` carry over from the last tick (the caller
+    resets ``ti[TI_PREV_LT] = -1`` at kick-off).  Returns just_scored."""
+    tick = st.ints[I_TICK]
+    sgn = mirror_sign(ph, first)
+    # opponents from the first robot's sensors, every robot's own position from its own
+    # sensor (teammates are seen from tick 1 on)
+    n_m, n_o = sense_robot_centres(st, ph, first, mates, opps)
+    see = tick > 0
+    px, py = position(st, first)
+    for j in range(n_o):
+        opps[j, 0] = sgn * (px + opps[j, 0])
+        opps[j, 1] = sgn * (py + opps[j, 1])
+    for i in range(n):
+        x, y = position(st, first + i)
+        mates[i, 0] = sgn * x
+        mates[i, 1] = sgn * y
+    ti[TI_NO] = n_o
+    ebx, eby = ego_ball_xy(st, first)
+    bx = sgn * (px + ebx)
+    by = sgn * (py + eby)
+    dist_goal = math.hypot(ph.half_length - bx, by)
+    tf[TF_BX] = bx
+    tf[TF_BY] = by
+    tf[TF_DIST] = dist_goal
+    rebase = tick == 0
+    jx = bx - tf[TF_PREV_BX]
+    jy = by - tf[TF_PREV_BY]
+    if jx * jx + jy * jy > BALL_JUMP * BALL_JUMP:
+        rebase = True  # the ball was re-centred: progress restarts from here
+    tf[TF_PREV_BX] = bx
+    tf[TF_PREV_BY] = by
+    # touches: the last toucher changed, or a robot is in contact with the ball
+    lt, new_lt, reach2, n_touching, opp_touch = touch_events(
+        st, ph, side, first, n, mates, n_o, opps, see, bx, by, ti[TI_PREV_LT],
+        lp[L_TOUCH_MARGIN])
+    ti[TI_PREV_LT] = lt
+    js = just_scored(st, ph, first)
+    ti[TI_JS] = js
+    for i in range(n - 1):
+        dx = mates[i, 0] - bx
+        dy = mates[i, 1] - by
+        me_touch = dx * dx + dy * dy < reach2 or new_lt == first + i
+        if me_touch:
+            ri[i, RI_SELF_TOUCH] = 1
+        if n_touching > (1 if me_touch else 0):
+            ri[i, RI_MATE_TOUCH] = 1
+        if opp_touch:
+            ri[i, RI_OPP_TOUCH] = 1
+        if rebase:
+            rf[i, RF_START] = dist_goal
+    return js
+
+
+@njit(cache=True)
+def robot_state(st, ph, i, n, mates, opps, tf, ti, rows, cols):
+    """Robot i's state index (ballCell, closest, dominance) from this tick's picture."""
+    return state_of(tf[TF_BX], tf[TF_BY], mates, n, i, st.ints[I_TICK] > 0, opps,
+                    ti[TI_NO], ph.half_length, ph.half_width, rows, cols)
+
+
+@njit(cache=True)
+def decision_due(lp, ri, i, s_now, now, js):
+    """Does field player i decide at this tick?  When it has no action yet, a goal was
+    just scored, the decision interval ``lp[L_INTERVAL]`` has passed since its last
+    decision (``now``: the caller's clock), its kick is done (``lp[L_ON_KICK]``) or its
+    state changed (``lp[L_ON_CHANGE]``; ``s_now`` its state now)."""
+    return (ri[i, RI_ACTION] < 0
+            or (lp[L_ON_CHANGE] != 0.0 and s_now != ri[i, RI_STATE])
+            or (lp[L_ON_KICK] != 0.0 and ri[i, RI_KICKED] != 0)
+            or now - ri[i, RI_LAST] >= lp[L_INTERVAL]
+            or js != 0)
+
+
+@njit(cache=True)
+def finished_reward(lp, ri, rf, i, tf):
+    """The immediate reward of field player i's finished action (it must be pending), from
+    the ball's progress towards the opponent goal since it started and the touches noted
+    during it (:func:`antsoccer.learning.rewards.action_reward`; slots L_PROGRESS, L_I,
+    L_REQUIRE_TOUCH).  Also kept in ``rf[i, RF_IMMEDIATE]``."""
+    progress = rf[i, RF_START] - tf[TF_DIST]
+    r = action_reward(progress, lp[L_PROGRESS], ri[i, RI_SELF_TOUCH] != 0,
+                      ri[i, RI_MATE_TOUCH] != 0, ri[i, RI_OPP_TOUCH] != 0, lp[L_I],
+                      lp[L_REQUIRE_TOUCH] != 0.0)
+    rf[i, RF_IMMEDIATE] = r
+    return r
+
+
+@njit(cache=True)
+def start_action(ri, rf, i, s_now, now, tf):
+    """Field player i starts a new action in state s_now at clock ``now`` (the caller sets
+    ``ri[i, RI_ACTION]``): it is owed a reward when it ends, touches restart."""
+    ri[i, RI_STATE] = s_now
+    ri[i, RI_PENDING] = 1
+    ri[i, RI_LAST] = now
+    ri[i, RI_SELF_TOUCH] = 0
+    ri[i, RI_MATE_TOUCH] = 0
+    ri[i, RI_OPP_TOUCH] = 0
+    rf[i, RF_START] = tf[TF_DIST]
+
+
+@njit(cache=True)
+def act(st, ph, first, n, i, lp, mates, opps, tf, ti, ri, aux):
+    """Robot first + i runs its current action for this tick (the goalie, i = n - 1, its
+    fixed code): drive command, kick when it wants to and can; ``aux[k, 0]`` = action id,
+    ``ri[i, RI_KICKED]`` = kicked (field players)."""
+    k = first + i
+    goalie_i = n - 1
+    hdg = mirror_heading(ph, k, heading(st, k))
+    bx = tf[TF_BX]
+    by = tf[TF_BY]
+    if i == goalie_i:
+        fx, fy, want = A.goalie(mates[i, 0], mates[i, 1], bx, by, hdg, lp, ph)
+        aux[k, 0] = A.GOALIE
+    else:
+        a = ri[i, RI_ACTION]
+        fx, fy, want = A.field_player(a, i, mates, n, goalie_i, st.ints[I_TICK] > 0, opps,
+                                      ti[TI_NO], bx, by, hdg, lp, ph)
+        aux[k, 0] = a
+    A.drive_along(st, ph, k, fx, fy)
+    kick = want and can_kick(st, ph, k)
+    st.commands[k, C_KICK] = 1.0 if kick else 0.0
+    if i != goalie_i:
+        ri[i, RI_KICKED] = 1 if kick else 0
