@@ -1,0 +1,78 @@
+"""The learner's tick shared by the learning team and the environments."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from antsoccer.envs.batch import EnvConfig, GameBatch
+from antsoccer.learning.config import LearnerConfig
+from antsoccer.teams import learner_tick as LT
+from antsoccer.teams.braitenberg import LearningTeam
+
+
+def _robot(action=2, state=7, last=0, kicked=0):
+    ri = np.zeros((1, LT.RI), np.int64)
+    rf = np.zeros((1, LT.RF))
+    ri[0, LT.RI_ACTION] = action
+    ri[0, LT.RI_STATE] = state
+    ri[0, LT.RI_LAST] = last
+    ri[0, LT.RI_KICKED] = kicked
+    return ri, rf
+
+
+@pytest.mark.parametrize("on_change", [False, True])
+@pytest.mark.parametrize("on_kick", [False, True])
+def test_decision_due_fires_on_each_trigger_it_is_given(on_change, on_kick):
+    lp = LT.learner_params(LearnerConfig(), interval=20, on_kick=on_kick, on_change=on_change)
+    ri, _ = _robot()
+    assert not LT.decision_due(lp, ri, 0, 7, 19, 0)  # nothing happened
+    assert LT.decision_due(lp, ri, 0, 7, 20, 0)  # the interval passed
+    assert LT.decision_due(lp, ri, 0, 7, 5, 1) and LT.decision_due(lp, ri, 0, 7, 5, -1)
+    assert LT.decision_due(lp, ri, 0, 8, 5, 0) == on_change  # the state changed
+    ri_kicked, _ = _robot(kicked=1)
+    assert LT.decision_due(lp, ri_kicked, 0, 7, 5, 0) == on_kick
+    ri_new, _ = _robot(action=-1)
+    assert LT.decision_due(lp, ri_new, 0, 7, 0, 0)  # no action yet
+
+
+@pytest.mark.parametrize(("touch", "progress", "expected"), [
+    (False, 1.0, 0.0),  # require_touch: no own touch, no reward
+    (True, 1.0, 1.0),  # pushed the ball forwards
+    (True, -1.0, -1.0),  # the ball went back
+    (True, 0.0, 0.0),
+])
+def test_finished_reward_pays_own_ball_progress(touch, progress, expected):
+    cfg = LearnerConfig()
+    lp = LT.learner_params(cfg)
+    ri, rf = _robot()
+    tf = np.zeros(LT.TF)
+    ri[0, LT.RI_SELF_TOUCH] = touch
+    rf[0, LT.RF_START] = 5.0
+    tf[LT.TF_DIST] = 5.0 - progress
+    r = LT.finished_reward(lp, ri, rf, 0, tf)
+    assert r == expected * cfg.immediate_reward
+    assert rf[0, LT.RF_IMMEDIATE] == r
+
+
+def test_start_action_restarts_touches_and_progress():
+    ri, rf = _robot()
+    ri[0, [LT.RI_SELF_TOUCH, LT.RI_MATE_TOUCH, LT.RI_OPP_TOUCH]] = 1
+    tf = np.zeros(LT.TF)
+    tf[LT.TF_DIST] = 3.25
+    LT.start_action(ri, rf, 0, 11, 40, tf)
+    assert list(ri[0, [LT.RI_STATE, LT.RI_PENDING, LT.RI_LAST]]) == [11, 1, 40]
+    assert not ri[0, [LT.RI_SELF_TOUCH, LT.RI_MATE_TOUCH, LT.RI_OPP_TOUCH]].any()
+    assert rf[0, LT.RF_START] == 3.25
+
+
+def test_env_learner_rule_uses_the_teams_parameters():
+    """With decision='learner' the env's parameter block is the team's, slot for slot,
+    except the decision interval (the env counts ticks, the team ms)."""
+    cfg = LearnerConfig(exploration_k=0.4, immediate_reward=2.5, progress_threshold=0.2,
+                        touch_margin=0.03, require_touch=False)
+    team = LearningTeam(cfg)
+    b = GameBatch(EnvConfig(opponent="brian", decision="learner", learner_config=cfg))
+    same = np.arange(LT.LP) != LT.L_INTERVAL
+    np.testing.assert_array_equal(b.prm[same], team.fmem[:LT.LP][same])
+    assert b.prm[LT.L_INTERVAL] * b.ph.dt * 1000.0 == team.fmem[LT.L_INTERVAL]
