@@ -184,14 +184,14 @@ def sense(st, ph, side, first, n, lp, mates, opps, tf, ti, ri, rf):
     return js
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def robot_state(st, ph, i, n, mates, opps, tf, ti, rows, cols):
     """Robot i's state index (ballCell, closest, dominance) from this tick's picture."""
     return state_of(tf[TF_BX], tf[TF_BY], mates, n, i, st.ints[I_TICK] > 0, opps,
                     ti[TI_NO], ph.half_length, ph.half_width, rows, cols)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def decision_due(lp, ri, i, s_now, now, js):
     """Does field player i decide at this tick?  When it has no action yet, a goal was
     just scored, the decision interval ``lp[L_INTERVAL]`` has passed since its last
@@ -204,7 +204,7 @@ def decision_due(lp, ri, i, s_now, now, js):
             or js != 0)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def finished_reward(lp, ri, rf, i, tf):
     """The immediate reward of field player i's finished action (it must be pending), from
     the ball's progress towards the opponent goal since it started and the touches noted
@@ -218,7 +218,7 @@ def finished_reward(lp, ri, rf, i, tf):
     return r
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def start_action(ri, rf, i, s_now, now, tf):
     """Field player i starts a new action in state s_now at clock ``now`` (the caller sets
     ``ri[i, RI_ACTION]``): it is owed a reward when it ends, touches restart."""
@@ -231,7 +231,7 @@ def start_action(ri, rf, i, s_now, now, tf):
     rf[i, RF_START] = tf[TF_DIST]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def act(st, ph, first, n, i, lp, mates, opps, tf, ti, ri, aux):
     """Robot first + i runs its current action for this tick (the goalie, i = n - 1, its
     fixed code): drive command, kick when it wants to and can; ``aux[k, 0]`` = action id,
