@@ -31,10 +31,10 @@ Layouts (all per game ``g``; ``NF`` = field players of the learning side):
 - world: stacked :class:`~antsoccer.sim.state.WorldState` arrays (leading axis g);
 - ``team[g]`` float64[N, 2]: own-frame positions of the learning side's robots;
   ``opp[g]`` float64[N, 2]: own-frame positions of the opponents (first ``gi[GI_NO]``);
-- ``gf[g]``: slots ``GF_*`` (the first the tick's ``TF_*``); ``gi[g]``: slots ``GI_*`` (the
-  first the tick's ``TI_*``);
-- ``ri[g]`` int64[NF, RI]: slots ``RI_*``; ``rf[g]`` float64[NF, RF]: slots ``RF_*`` (the
-  tick's per-robot layout);
+- ``gf[g]`` float64[GF]: the tick's per-team slots ``learner_tick.TF_*``; ``gi[g]``
+  int64[GI]: the tick's ``learner_tick.TI_*``, then slots ``GI_*``;
+- ``ri[g]`` int64[NF, RI] / ``rf[g]`` float64[NF, RF]: the tick's per-robot slots
+  ``learner_tick.RI_*`` / ``RF_*``;
 - ``prm`` float64[LP]: the learner's parameters (:func:`~antsoccer.teams.learner_tick.
   learner_params`), the decision interval in ticks;
 - ``act_in[g]`` int64[NF]: the macro actions to apply; ``raw_in[g]`` float64[NF, 3];

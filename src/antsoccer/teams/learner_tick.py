@@ -27,6 +27,9 @@ Layouts (one for both callers):
   ``gf`` / ``gi``.
 - ``mates`` float64[>= n, >= 2] / ``opps`` float64[>= n_o, >= 2]: own-frame positions (m).
 
+The per-robot steps are inlined into their callers (``inline="always"``): as calls they
+cost the learning team ~6% of its speed.
+
 Time: ``now`` and ``lp[L_INTERVAL]`` share one unit, the caller's clock (the team counts
 ms of game time, the environment ticks), and ``ri[:, RI_LAST]`` holds ``now`` at the
 robot's last decision.
