@@ -53,6 +53,7 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
+from numpy.lib.stride_tricks import as_strided
 
 from antsoccer.config import MAX_TEAM_SIZE
 from antsoccer.errors import ConfigError
@@ -97,8 +98,9 @@ def _blocks(fmem, imem):
     nmax = imem[IM_NMAX]
     ori = imem[IM_OFF_RI]
     orf = imem[IM_OFF_RF]
-    ri = imem[ori:ori + nmax * RI].reshape((nmax, RI))
-    rf = fmem[orf:orf + nmax * RF].reshape((nmax, RF))
+    # as_strided, not reshape: a reshape costs ~50 ns, about 1% of a tick
+    ri = as_strided(imem[ori:ori + nmax * RI], shape=(nmax, RI), strides=(RI * 8, 8))
+    rf = as_strided(fmem[orf:orf + nmax * RF], shape=(nmax, RF), strides=(RF * 8, 8))
     return ri, rf, fmem[F_TEAM:F_TEAM + LT.TF], imem[I_TEAM:I_TEAM + LT.TI]
 
 
