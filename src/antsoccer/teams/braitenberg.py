@@ -98,7 +98,7 @@ def _blocks(fmem, imem):
     nmax = imem[IM_NMAX]
     ori = imem[IM_OFF_RI]
     orf = imem[IM_OFF_RF]
-    # as_strided, not reshape: a reshape costs ~50 ns, about 1% of a tick
+    # as_strided, not reshape: a reshape costs ~50 ns, two about 2% of a tick
     ri = as_strided(imem[ori:ori + nmax * RI], shape=(nmax, RI), strides=(RI * 8, 8))
     rf = as_strided(fmem[orf:orf + nmax * RF], shape=(nmax, RF), strides=(RF * 8, 8))
     return ri, rf, fmem[F_TEAM:F_TEAM + LT.TF], imem[I_TEAM:I_TEAM + LT.TI]
