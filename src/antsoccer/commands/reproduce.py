@@ -79,11 +79,17 @@ def run(args) -> int:
         summary = reproduce.run(cfg, out, args.workers or default_workers(), args.executor,
                                 args.address, command, on_progress)
     print(f"wrote {out}/results.sqlite, figure5.png, figure5.svg, formation.png, report.md, "
-          f"summary.json ({summary['wall_time_s']:.1f} s)")
+          f"summary.json, {len(summary['recordings'])} recorded games in recordings/ "
+          f"({summary['wall_time_s']:.1f} s; `antsoccer view {out}` plays them)")
     for st in summary["stages"]:
         first = [s["first30_mean_score_rate"] for s in st["seeds"]]
         last = [s["last30_mean_score_rate"] for s in st["seeds"]]
         if first:
-            print(f"  {st['opponent']:<10} score-rate first 30 games {sum(first) / len(first):+.2f}"
-                  f"  last 30 games {sum(last) / len(last):+.2f}  ({len(first)} seeds)")
+            k = min(s["head"] for s in st["seeds"])
+            n = len(first)
+            print(f"  {st['opponent']:<10} score-rate first {k} games "
+                  f"{sum(first) / n:+.2f}  last {k} games {sum(last) / n:+.2f}  "
+                  f"({n} seed{'s' if n != 1 else ''})")
+    for g in summary["goals"]:
+        print(f"  goal {g['claim']}: {g['holds']}")
     return 0

@@ -1,7 +1,12 @@
 """Statistics of stored runs: score-rate curves, trends with confidence intervals,
 first-vs-last comparisons, goals, action mixes and the formation ("diamond") measure.
 
-Confidence intervals are across seeds (independent units): mean +- t(0.975, n-1) * sd / sqrt(n).
+Intervals (:class:`Interval`) are 95% *bootstrap percentile* intervals of a mean: the
+values (one per seed, or one per game within a seed) are resampled with replacement
+``BOOTSTRAP_RESAMPLES`` times with a fixed seed, and the 2.5% and 97.5% quantiles of the
+resampled means are the bounds.  Unlike mean +- t * sd / sqrt(n) they never leave the
+range of the data (a count's interval is never negative) and they are reproducible.
+Proportions of independent trials use the Wilson score interval (:meth:`Interval.wilson`).
 """
 
 from __future__ import annotations
@@ -14,23 +19,34 @@ import numpy as np
 ACTIONS = ("attack", "support", "defend", "pass_closest", "pass_forward")
 ATTACK, SUPPORT, DEFEND = 0, 1, 2
 
-# two-sided 97.5% quantiles of Student's t for small n - 1 (then the normal's 1.96)
-_T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306,
-         9: 2.262, 10: 2.228, 11: 2.201, 12: 2.179, 13: 2.160, 14: 2.145, 15: 2.131,
-         16: 2.120, 17: 2.110, 18: 2.101, 19: 2.093, 20: 2.086, 25: 2.060, 30: 2.042}
+BOOTSTRAP_RESAMPLES = 10_000
+BOOTSTRAP_SEED = 2008  # fixed: the same data always gives the same interval
+#: how the report names its intervals
+METHOD = (f"95% bootstrap percentile intervals ({BOOTSTRAP_RESAMPLES:,} resamples with "
+          f"replacement, fixed seed {BOOTSTRAP_SEED})")
 
 
-def t975(dof: int) -> float:
-    if dof <= 0:
-        return float("nan")
-    if dof in _T975:
-        return _T975[dof]
-    keys = sorted(k for k in _T975 if k <= dof)
-    return _T975[keys[-1]] if dof <= 30 else 1.96
+def fmt(x: float, spec: str = "{:+.3f}") -> str:
+    """x formatted by spec, with a value that rounds to zero written as 0 (no "-0.000")."""
+    text = spec.format(x)
+    if x == x and float(text.replace("+", "")) == 0.0:
+        text = spec.format(0.0).replace("+", "")
+    return text
+
+
+def bootstrap_means(values, resamples: int = BOOTSTRAP_RESAMPLES,
+                    seed: int = BOOTSTRAP_SEED) -> np.ndarray:
+    """float64[resamples]: means of `values` resampled with replacement (seeded)."""
+    v = np.asarray(values, dtype=np.float64)
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, len(v), size=(resamples, len(v)))
+    return v[idx].mean(axis=1)
 
 
 @dataclass(frozen=True)
 class Interval:
+    """A mean with its 95% interval [low, high] over n values (NaN bounds when n < 2)."""
+
     mean: float
     low: float
     high: float
@@ -38,6 +54,7 @@ class Interval:
 
     @classmethod
     def of(cls, values) -> Interval:
+        """The mean of `values` with its bootstrap percentile interval."""
         v = np.asarray(values, dtype=np.float64)
         v = v[np.isfinite(v)]
         n = len(v)
@@ -46,16 +63,42 @@ class Interval:
         m = float(v.mean())
         if n == 1:
             return cls(m, float("nan"), float("nan"), 1)
-        half = t975(n - 1) * float(v.std(ddof=1)) / math.sqrt(n)
-        return cls(m, m - half, m + half, n)
+        lo, hi = np.percentile(bootstrap_means(v), [2.5, 97.5])
+        return cls(m, float(lo), float(hi), n)
+
+    @classmethod
+    def difference(cls, a, b) -> Interval:
+        """mean(a) - mean(b) of two independent samples, each resampled on its own."""
+        a = np.asarray(a, dtype=np.float64)
+        b = np.asarray(b, dtype=np.float64)
+        if len(a) == 0 or len(b) == 0:
+            return cls(float("nan"), float("nan"), float("nan"), 0)
+        m = float(a.mean() - b.mean())
+        n = min(len(a), len(b))
+        if n < 2:
+            return cls(m, float("nan"), float("nan"), n)
+        d = bootstrap_means(a) - bootstrap_means(b, seed=BOOTSTRAP_SEED + 1)
+        lo, hi = np.percentile(d, [2.5, 97.5])
+        return cls(m, float(lo), float(hi), n)
+
+    @classmethod
+    def wilson(cls, successes: int, trials: int, z: float = 1.96) -> Interval:
+        """A proportion successes / trials with its Wilson score interval (within [0, 1])."""
+        if trials <= 0:
+            return cls(float("nan"), float("nan"), float("nan"), 0)
+        p = successes / trials
+        denom = 1 + z * z / trials
+        centre = (p + z * z / (2 * trials)) / denom
+        half = z * math.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials)) / denom
+        return cls(p, max(0.0, centre - half), min(1.0, centre + half), trials)
 
     def excludes_zero(self) -> bool:
         return self.n > 1 and (self.low > 0 or self.high < 0)
 
-    def text(self, fmt: str = "{:+.3f}") -> str:
-        if self.n < 2:
-            return fmt.format(self.mean)
-        return f"{fmt.format(self.mean)} [{fmt.format(self.low)}, {fmt.format(self.high)}]"
+    def text(self, spec: str = "{:+.3f}") -> str:
+        if self.n < 2 or self.low != self.low:
+            return fmt(self.mean, spec)
+        return f"{fmt(self.mean, spec)} [{fmt(self.low, spec)}, {fmt(self.high, spec)}]"
 
 
 def by_unit_stage(rows: list[dict]) -> dict[tuple[int, int], list[dict]]:
@@ -85,18 +128,23 @@ def slope(values: np.ndarray) -> float:
     return float(np.polyfit(x, values, 1)[0])
 
 
+def head_size(n_games: int, head: int = 30) -> int:
+    """How many games "first N" and "last N" compare: `head`, or half a shorter stage."""
+    return max(1, min(head, n_games // 2))
+
+
 def stage_stats(rows: list[dict], stage: int, head: int = 30) -> dict:
-    """Claims of one stage, each with its interval across seeds."""
+    """Claims of one stage, each with its interval across seeds (one value per seed)."""
     groups = {seed: g for (seed, s), g in by_unit_stage(rows).items() if s == stage}
     if not groups:
         return {}
+    k = head_size(min(len(g) for g in groups.values()), head)
     per = {"slope": [], "first": [], "last": [], "gf_first": [], "gf_last": [], "ga_first": [],
            "ga_last": [], "ga_slope": [], "mean": []}
     for g in groups.values():
         sr = column(g, "score_rate")
         gf = column(g, "own_goals")
         ga = column(g, "opp_goals")
-        k = min(head, len(g) // 2) or 1
         per["slope"].append(slope(sr))
         per["first"].append(sr[:k].mean())
         per["last"].append(sr[-k:].mean())
@@ -111,7 +159,8 @@ def stage_stats(rows: list[dict], stage: int, head: int = 30) -> dict:
         "opponent": next(iter(groups.values()))[0]["opponent"],
         "games": len(next(iter(groups.values()))),
         "seeds": len(groups),
-        "head": min(head, len(next(iter(groups.values()))) // 2) or 1,
+        "head": k,
+        "per_seed": per,
         "slope_per_100_games": Interval.of(np.array(per["slope"]) * 100),
         "first": Interval.of(per["first"]),
         "last": Interval.of(per["last"]),
@@ -123,6 +172,19 @@ def stage_stats(rows: list[dict], stage: int, head: int = 30) -> dict:
         "goals_against_slope_per_100": Interval.of(np.array(per["ga_slope"]) * 100),
         "mean_score_rate": Interval.of(per["mean"]),
     }
+
+
+def per_seed_last_minus_first(rows: list[dict], stage: int, head: int = 30
+                              ) -> dict[int, Interval]:
+    """{seed: mean score-rate of the last N games minus the first N}, each with a
+    bootstrap interval over that seed's games (the two blocks resampled separately)."""
+    out = {}
+    for (seed, s), g in sorted(by_unit_stage(rows).items()):
+        if s == stage:
+            sr = column(g, "score_rate")
+            k = head_size(len(sr), head)
+            out[seed] = Interval.difference(sr[-k:], sr[:k])
+    return out
 
 
 def carry_over(rows: list[dict], fresh_rows: dict[str, list[dict]], stage: int,
@@ -153,12 +215,10 @@ def action_mix(rows: list[dict], stage: int) -> np.ndarray:
     return counts / total if total else counts
 
 
-def diamond_share(samples: np.ndarray) -> float:
-    """Fraction of ticks in a diamond: one attacker (nearest the ball), two supporters on
+def diamond_ticks(samples: np.ndarray) -> np.ndarray:
+    """bool[T]: the ticks in a diamond: one attacker (nearest the ball), two supporters on
     either side of the ball, one defender behind it.  samples: float[T, 4, 3] (action,
     dx, dy) of the four field players relative to the ball, in the team's own frame."""
-    if samples.size == 0 or samples.shape[1] != 4:
-        return float("nan")
     act = samples[:, :, 0].astype(int)
     dx, dy = samples[:, :, 1], samples[:, :, 2]
     dist = np.hypot(dx, dy)
@@ -172,7 +232,14 @@ def diamond_share(samples: np.ndarray) -> float:
         dfd = int(np.flatnonzero(a == DEFEND)[0])
         ok[t] = (dist[t, att] == dist[t].min() and dy[t, sup[0]] * dy[t, sup[1]] < 0
                  and dx[t, dfd] < 0)
-    return float(ok.mean())
+    return ok
+
+
+def diamond_share(samples: np.ndarray) -> float:
+    """Fraction of ticks in a diamond (see :func:`diamond_ticks`); NaN if not 4 players."""
+    if samples.size == 0 or samples.shape[1] != 4:
+        return float("nan")
+    return float(diamond_ticks(samples).mean())
 
 
 def formation_summary(formations: list[tuple[int, int, int, np.ndarray]], stage: int) -> dict:
@@ -186,5 +253,6 @@ def formation_summary(formations: list[tuple[int, int, int, np.ndarray]], stage:
         sel = allf[allf[:, 0] == i]
         if len(sel):
             out["actions"][name] = {"n": int(len(sel)), "dx": float(sel[:, 1].mean()),
+                                    "dy": float(sel[:, 2].mean()),
                                     "dy_abs": float(np.abs(sel[:, 2]).mean())}
     return out

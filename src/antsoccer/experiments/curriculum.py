@@ -6,6 +6,12 @@ stage, learning online throughout.  :func:`play_chunk` plays a few consecutive g
 unit from a checkpoint (the table and the number of games played, which is all the
 learner carries between games) and returns their rows and the checkpoint after them, so
 that a unit can be cut anywhere, run on any process or machine, and resumed exactly.
+
+A unit may also *evaluate* instead of learn (``freeze``, on its own game seeds
+``seed_offset + i``) starting from the table another unit of the same seed had at the end
+of one of its stages (``start_from``): the runner starts it once that table is stored.
+With ``record`` the first and last game of every stage are recorded with the learner's
+table at every tick (for ``antsoccer view RUN_DIR``); recording never changes a game.
 """
 
 from __future__ import annotations
@@ -34,6 +40,10 @@ class UnitSpec:
     length_s: float = 120.0
     learner: dict = field(default_factory=dict)  #: LearnerConfig fields (defaults if empty)
     side: str = "west"
+    record: bool = False  #: record the first and last game of each stage (with the table)
+    freeze: bool = False  #: play without learning (an evaluation unit)
+    seed_offset: int = -1  #: >= 0: game i's seed is seed_offset + i (shared by every unit)
+    start_from: tuple = ()  #: (combo, stage): start from that unit's table after that stage
 
     def __post_init__(self):
         if not self.stages:
@@ -43,17 +53,30 @@ class UnitSpec:
                 raise ConfigError(f"stage {opp!r}: games must be a positive integer, got {n!r}")
         if self.side not in ("west", "east"):
             raise ConfigError(f"side must be 'west' or 'east', got {self.side!r}")
+        if self.start_from and len(self.start_from) != 2:
+            raise ConfigError(f"start_from must be (combo, stage), got {self.start_from!r}")
 
     def to_dict(self) -> dict:
         d = asdict(self)
         d["stages"] = [list(s) for s in self.stages]
+        d["start_from"] = list(self.start_from)
+        # the optional fields only when set: the dict of a plain unit stays as it was
+        for key, default in _OPTIONAL_DEFAULTS.items():
+            if d[key] == default:
+                del d[key]
         return d
 
     @classmethod
     def from_dict(cls, d: dict) -> UnitSpec:
         d = dict(d)
         d["stages"] = tuple((str(o), int(n)) for o, n in d["stages"])
+        if "start_from" in d:
+            d["start_from"] = tuple(d["start_from"])
         return cls(**d)
+
+    def recorded(self, stage: int, game: int) -> bool:
+        """Whether game `game` of stage `stage` is recorded for the viewer."""
+        return self.record and game in (0, self.stages[stage][1] - 1)
 
     @property
     def total_games(self) -> int:
@@ -73,6 +96,9 @@ class UnitSpec:
         return LearnerConfig.from_dict(self.learner) if self.learner else LearnerConfig()
 
 
+_OPTIONAL_DEFAULTS = {"record": False, "freeze": False, "seed_offset": -1, "start_from": []}
+
+
 def game_seed(combo: str, seed: int, index: int) -> int:
     """The seed of the index-th game of unit (combo, seed): distinct across units."""
     base = zlib.crc32(f"{combo}/{seed}".encode()) & 0x7FFFFFFF
@@ -86,6 +112,19 @@ class Checkpoint:
     index: int  #: games of the unit done
     games_played: int
     q: np.ndarray  #: float64[n_states, 5]
+
+
+@dataclass
+class ChunkExtras:
+    """What a chunk produces besides its rows (all plain data, sent back to the driver)."""
+
+    formations: list = field(default_factory=list)  #: [(stage, game, float32[T, n, 3])]
+    #: [(stage, games_played, float64[n_states, 5])]: the table at the end of each stage
+    stage_tables: list = field(default_factory=list)
+    recordings: list = field(default_factory=list)  #: [(stage, game, Recording)]
+
+    def __iter__(self):  # so that `for stage, game, data in extras` reads the formations
+        return iter(self.formations)
 
 
 def formation_samples(rec, side: int) -> np.ndarray:
@@ -105,46 +144,73 @@ def formation_samples(rec, side: int) -> np.ndarray:
 
 
 def play_chunk(combo: str, seed: int, spec_dict: dict, ckpt: Checkpoint | None,
-               n_games: int) -> tuple[list[dict], Checkpoint, list[tuple]]:
+               n_games: int) -> tuple[list[dict], Checkpoint, ChunkExtras]:
     """Play up to n_games consecutive games of unit (combo, seed) after `ckpt`.
 
-    Returns (rows, checkpoint after them, formation samples [(stage, game, array)]).
+    Returns (rows, checkpoint after them, :class:`ChunkExtras`).  An evaluation unit
+    (``start_from``) must be given the checkpoint holding its starting table.
     Runs in worker processes and on Ray workers: arguments and results are plain data.
     """
     from antsoccer.teams.braitenberg import LearningTeam
 
     spec = UnitSpec.from_dict(spec_dict)
-    team = LearningTeam(spec.learner_config())
+    team = LearningTeam(spec.learner_config(), freeze=spec.freeze)
     start = 0
     if ckpt is not None:
         team.set_table(ckpt.q)
         team.games_played = ckpt.games_played
         start = ckpt.index
+    elif spec.start_from:
+        raise ConfigError(f"unit {combo}/{seed} starts from {spec.start_from}: give its table")
     match = MatchConfig(rules=RulesConfig(length_s=spec.length_s))
     side = 0 if spec.side == "west" else 1
-    rows, formations = [], []
+    rows, extras = [], ChunkExtras()
     for index in range(start, min(start + n_games, spec.total_games)):
         stage, g = spec.position(index)
         opponent, n_stage = spec.stages[stage]
-        gseed = game_seed(combo, seed, index)
-        record = g >= n_stage - FORMATION_GAMES
+        gseed = spec.seed_offset + index if spec.seed_offset >= 0 else game_seed(combo, seed,
+                                                                                 index)
+        formation = g >= n_stage - FORMATION_GAMES
         t0 = time.perf_counter()
-        result = team.play(opponent, seed=gseed, side=spec.side, config=match, record=record)
+        if spec.recorded(stage, g):
+            rec, goals, score = _recorded_game(team, opponent, gseed, spec.side, match)
+            extras.recordings.append((stage, g, rec))
+        else:
+            result = team.play(opponent, seed=gseed, side=spec.side, config=match,
+                               record=formation)
+            rec, goals = result.recording, list(result.goals)
+            score = (result.west_goals, result.east_goals)
         wall = time.perf_counter() - t0
-        own, opp = ((result.west_goals, result.east_goals) if side == 0
-                    else (result.east_goals, result.west_goals))
-        stats = team.stats()
         mine = "west" if side == 0 else "east"
+        own, opp = score if side == 0 else score[::-1]
+        stats = team.stats()
         rows.append({
             "combo": combo, "seed": seed, "stage": stage, "game": g, "opponent": opponent,
             "game_seed": gseed, "own_goals": own, "opp_goals": opp,
             "score_rate": score_rate(own, opp),
-            "own_goal_ticks": [t for t, s in result.goals if s == mine],
-            "opp_goal_ticks": [t for t, s in result.goals if s != mine],
+            "own_goal_ticks": [t for t, s in goals if s == mine],
+            "opp_goal_ticks": [t for t, s in goals if s != mine],
             "action_counts": stats["action_counts"], "decisions": stats["decisions"],
             "explored": stats["explored"], "wall_s": wall,
         })
-        if record:
-            formations.append((stage, g, formation_samples(result.recording, side)))
+        if formation:
+            extras.formations.append((stage, g, formation_samples(rec, side)))
+        if g == n_stage - 1:
+            extras.stage_tables.append((stage, team.games_played, team.table.copy()))
     done = start + len(rows)
-    return rows, Checkpoint(done, team.games_played, team.table.copy()), formations
+    return rows, Checkpoint(done, team.games_played, team.table.copy()), extras
+
+
+def _recorded_game(team, opponent: str, gseed: int, side: str, match: MatchConfig):
+    """Play one game of `team` tick by tick, recording the learner's table at every tick;
+    the very game (and learning) that ``team.play`` would play.
+    (recording, goals [(tick, "west"|"east")], final score (west, east))."""
+    from antsoccer.viewer.live import record_game
+
+    s = 0 if side == "west" else 1
+    names = ("braitenberg", opponent) if s == 0 else (opponent, "braitenberg")
+    rec = record_game(names[0], names[1], gseed, match, learner=(s, team))
+    if not team.freeze and team.config.forced_action < 0:
+        team.games_played += 1  # as team.play counts a game
+    goals = [(int(t), str(w)) for t, w in rec.meta["goals"]]
+    return rec, goals, tuple(int(x) for x in rec.meta["final_score"])

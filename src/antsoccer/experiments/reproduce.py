@@ -1,9 +1,12 @@
 """The paper's experiment end to end: curriculum x seeds -> store -> Figure 5 -> report.
 
-Units: ``paper`` (the curriculum, one per seed) and ``fresh/<opponent>`` (a fresh table
-against each later stage's opponent, for the carry-over comparison).  Everything is
-written to the run directory: ``results.sqlite``, ``figure5.png/.svg``, ``formation.png``,
-``report.md`` and ``summary.json``.
+Units: ``paper`` (the curriculum, one per seed; the first and last game of every stage
+recorded with the learner's table, for ``antsoccer view RUN_DIR``), ``fresh/<opponent>``
+(a fresh table against each later stage's opponent, for the carry-over comparison) and
+``frozen/brian`` (the table as it was after the BrianTeam stage, frozen and greedy, against
+BrianTeam on evaluation seeds ``EVAL_SEED_OFFSET + i`` that training never uses).
+Everything is written to the run directory: ``results.sqlite``, ``recordings/``,
+``figure5.png/.svg``, ``formation.png``, ``report.md`` and ``summary.json``.
 """
 
 from __future__ import annotations
@@ -16,14 +19,18 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from antsoccer import __version__
+from antsoccer.errors import ConfigError
 from antsoccer.experiments import analysis as A
-from antsoccer.experiments.curriculum import PAPER_STAGES, UnitSpec
+from antsoccer.experiments import claims as C
+from antsoccer.experiments.curriculum import PAPER_STAGES, UnitSpec, game_seed
 from antsoccer.experiments.figures import figure5, formation_figure
 from antsoccer.experiments.runner import make_executor, run_units
 from antsoccer.experiments.store import ResultsStore
 
 PAPER = "paper"
 CARRY_GAMES = 30  # games of the fresh-table baselines (and of the carry-over comparison)
+FROZEN = "frozen/brian"  #: the frozen evaluation of the table after the BrianTeam stage
+EVAL_SEED_OFFSET = 10**6  #: evaluation game i has seed EVAL_SEED_OFFSET + i (every unit)
 
 
 @dataclass(frozen=True)
@@ -33,10 +40,11 @@ class ReproduceConfig:
     length_s: float = 120.0
     learner: tuple = ()  #: (NAME=VALUE, ...) changes to the learner's defaults
     opponents: tuple = tuple(o for o, _ in PAPER_STAGES)
+    eval_games: int = 50  #: frozen evaluation games after the BrianTeam stage (per seed)
 
     @classmethod
     def quick(cls, seeds: int | None = None) -> ReproduceConfig:
-        return cls(seeds=seeds or 4, games_per_stage=150)
+        return cls(seeds=seeds or 4, games_per_stage=150, eval_games=20)
 
     def unit_spec(self) -> UnitSpec:
         from antsoccer.learning.config import LearnerConfig
@@ -44,7 +52,20 @@ class ReproduceConfig:
         learner = LearnerConfig().with_params(list(self.learner)).to_dict() if self.learner \
             else {}
         return UnitSpec(stages=tuple((o, self.games_per_stage) for o in self.opponents),
-                        length_s=self.length_s, learner=learner)
+                        length_s=self.length_s, learner=learner, record=True)
+
+    def frozen_spec(self) -> UnitSpec | None:
+        """The frozen, greedy (K = 0) evaluation of the table after the BrianTeam stage, or
+        None when the curriculum has no BrianTeam stage."""
+        from antsoccer.learning.config import LearnerConfig
+
+        if "brian" not in self.opponents:
+            return None
+        greedy = LearnerConfig().with_params([*self.learner, "K=0"]).to_dict()
+        return UnitSpec(stages=(("brian", self.eval_games),), length_s=self.length_s,
+                        learner=greedy, record=True, freeze=True,
+                        seed_offset=EVAL_SEED_OFFSET,
+                        start_from=(PAPER, self.opponents.index("brian")))
 
     def units(self) -> list[tuple[str, int, UnitSpec]]:
         spec = self.unit_spec()
@@ -54,13 +75,31 @@ class ReproduceConfig:
             fresh = UnitSpec(stages=((opp, head),), length_s=spec.length_s,
                              learner=spec.learner)
             units += [(f"fresh/{opp}", s, fresh) for s in range(self.seeds)]
+        frozen = self.frozen_spec()
+        if frozen is not None:
+            self.check_eval_seeds(units)
+            units += [(FROZEN, s, frozen) for s in range(self.seeds)]
         return units
 
+    def check_eval_seeds(self, units) -> None:
+        """The evaluation seeds are never a training game's seed (a ConfigError if so)."""
+        evals = set(range(EVAL_SEED_OFFSET, EVAL_SEED_OFFSET + self.eval_games))
+        for combo, seed, spec in units:
+            clash = evals.intersection(game_seed(combo, seed, i)
+                                       for i in range(spec.total_games))
+            if clash:
+                raise ConfigError(f"evaluation seed {min(clash)} is also a training seed of "
+                                  f"{combo}/{seed}")
+
     def to_dict(self) -> dict:
-        return {"kind": "reproduce", "seeds": self.seeds,
-                "games_per_stage": self.games_per_stage, "length_s": self.length_s,
-                "learner": list(self.learner), "opponents": list(self.opponents),
-                "unit": self.unit_spec().to_dict()}
+        d = {"kind": "reproduce", "seeds": self.seeds,
+             "games_per_stage": self.games_per_stage, "length_s": self.length_s,
+             "learner": list(self.learner), "opponents": list(self.opponents),
+             "unit": self.unit_spec().to_dict()}
+        frozen = self.frozen_spec()
+        if frozen is not None:
+            d["frozen"] = frozen.to_dict()
+        return d
 
 
 def run(cfg: ReproduceConfig, out_dir: str | Path, workers: int, executor: str = "local",
@@ -80,10 +119,12 @@ def write_outputs(store: ResultsStore, out: Path, cfg: ReproduceConfig, wall: fl
     rows = store.games(PAPER)
     stages = cfg.unit_spec().stages
     fresh = {opp: store.games(f"fresh/{opp}") for opp in cfg.opponents[1:]}
+    frozen = store.games(FROZEN)
     formations = store.formations(PAPER)
     figure5(rows, stages, out)
     formation_figure(formations, stages, out / "formation.png")
     stats = [A.stage_stats(rows, s) for s in range(len(stages))]
+    goals = C.goal_claims(rows, stages, frozen)
     units_wall = {f"{c}/{s}": w for c, s, status, w in store.units() if c == PAPER}
     summary = {
         "package_version": __version__,
@@ -92,17 +133,23 @@ def write_outputs(store: ResultsStore, out: Path, cfg: ReproduceConfig, wall: fl
         "workers": workers,
         "executor": executor,
         "unit_wall_s": units_wall,
+        "interval_method": A.METHOD,
         "stages": [],
+        "goals": [{"claim": f"({c.key}) {c.stage}: {c.claim}", "measured": c.measured,
+                   "holds": c.verdict} for c in goals],
+        "recordings": [p.relative_to(out).as_posix() for p in store.recordings()],
     }
     for s, (opp, games) in enumerate(stages):
         per_seed = []
         for (seed, st), g in sorted(A.by_unit_stage(rows).items()):
             if st != s:
                 continue
-            k = min(30, len(g) // 2) or 1
+            k = A.head_size(len(g))
             sr = A.column(g, "score_rate")
             per_seed.append({
-                "seed": seed, "games": len(g),
+                "seed": seed, "games": len(g), "head": k,
+                # names kept for readers of older summaries: the means of the first and last
+                # `head` games (30, or half a shorter stage)
                 "first30_mean_score_rate": float(sr[:k].mean()),
                 "last30_mean_score_rate": float(sr[-k:].mean()),
                 "goals_for": int(A.column(g, "own_goals").sum()),
@@ -112,7 +159,8 @@ def write_outputs(store: ResultsStore, out: Path, cfg: ReproduceConfig, wall: fl
                                   "seeds": per_seed})
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     (out / "report.md").write_text(report_text(cfg, stages, stats, rows, fresh, formations,
-                                               wall, workers, executor))
+                                               wall, workers, executor, goals,
+                                               len(summary["recordings"])))
     return summary
 
 
@@ -128,18 +176,47 @@ def _verdict(iv: A.Interval, sign: int = +1) -> str:
     return "not resolved"
 
 
-def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, executor) -> str:
+def _seeds(n: int) -> str:
+    return f"{n} seed" if n == 1 else f"{n} seeds"
+
+
+SCORE_RATE_DEFINITION = (
+    "Score-rate (the paper's Eq. 1) of a game with G_for goals for and G_against goals "
+    "against: SR = G_for (G_for - G_against) / (G_for + G_against) if G_for > G_against, "
+    "SR = G_against (G_for - G_against) / (G_for + G_against) if G_for < G_against, and "
+    "SR = 0 for a draw (0-0 included). It is positive for a win and grows with the goals "
+    "scored: a 3-1 win is +1.5, a 0-4 loss is -4.")
+
+
+def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, executor,
+                goals=(), n_recordings: int = 0) -> str:
     L = []
     L.append("# Soccer Without Intelligence: reproduction report\n")
-    L.append(f"antsoccer {__version__}; {cfg.seeds} seeds x {len(stages)} stages x "
+    L.append(f"antsoccer {__version__}; {_seeds(cfg.seeds)} x {len(stages)} stages x "
              f"{cfg.games_per_stage} games of {cfg.length_s:g} s; learner changes: "
              f"{', '.join(cfg.learner) or 'none (paper defaults)'}.\n")
     L.append(f"Wall time {wall:.1f} s on {workers} {executor} worker(s), "
              f"{platform.machine()} with {os.cpu_count()} cores, Python "
              f"{platform.python_version()}.\n")
-    L.append("Intervals are 95% confidence intervals across seeds. Score-rate is the paper's "
-             "Eq. 1.\n")
+    L.append(f"{SCORE_RATE_DEFINITION}\n")
+    L.append(f"Intervals: {A.METHOD}, of the mean over seeds (one value per seed) unless a "
+             "row says \"per seed\", where each seed's interval resamples that seed's games. "
+             "A claim holds (\"yes\") only where its whole interval is on the claimed side; "
+             "with one seed there is no interval and nothing is resolved. With few seeds a "
+             "percentile interval is narrow (with two it spans the two values): read "
+             "verdicts of small runs with that in mind.\n")
     L.append("![Figure 5](figure5.png)\n")
+    if goals:
+        L.append("## The learning goals (issue 11)\n")
+        if any(c.key.startswith("c") and c.measured for c in goals):
+            L.append(f"(c) plays the table each seed had at the end of the BrianTeam stage, "
+                     f"frozen (no learning) and greedy (K = 0{_kickoff_note()}), "
+                     f"against BrianTeam on the {cfg.eval_games} evaluation "
+                     f"seeds {EVAL_SEED_OFFSET} + i, i < {cfg.eval_games}, which no training "
+                     "game uses; its games are the store's unit "
+                     f"\"{FROZEN}\".\n")
+        L.extend(C.claims_table(list(goals)))
+        L.append("")
     L.append("## The paper's claims beside our measurements\n")
     L.append("| stage | claim | measured | holds? |")
     L.append("|---|---|---|---|")
@@ -148,12 +225,13 @@ def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, exec
             continue
         x = stats[s]
         opp = x["opponent"]
+        k = x["head"]
         slope = x["slope_per_100_games"]
-        L.append(f"| ({'abcd'[s] if s < 4 else s}) {opp} | score-rate trends upwards | slope "
-                 f"{slope.text()} per 100 games | {_verdict(slope)}"
-                 " |")
+        L.append(f"| ({'abcd'[s] if s < 4 else s}) {opp} | score-rate trends upwards "
+                 f"(least-squares slope) | slope {slope.text()} per 100 games | "
+                 f"{_verdict(slope)} |")
         d = x["last_minus_first"]
-        L.append(f"| | last {x['head']} games better than first {x['head']} | "
+        L.append(f"| | last {k} games better than first {k} | "
                  f"{x['first'].text()} -> {x['last'].text()} (difference {d.text()}) | "
                  f"{_verdict(d)} |")
         if opp == "market":
@@ -166,24 +244,27 @@ def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, exec
                      f" | {_verdict(ga, -1)} |")
     L.append("")
     L.append("## Goals per game, first and last games of each stage\n")
-    L.append("| stage | goals for (first -> last) | goals against (first -> last) |")
-    L.append("|---|---|---|")
+    L.append("| stage | games compared | goals for (first -> last) | "
+             "goals against (first -> last) |")
+    L.append("|---|---|---|---|")
     for s in range(len(stages)):
         if stats[s]:
             x = stats[s]
-            L.append(f"| {x['opponent']} | {x['goals_for_first'].text('{:.2f}')} -> "
+            L.append(f"| {x['opponent']} | first {x['head']} / last {x['head']} | "
+                     f"{x['goals_for_first'].text('{:.2f}')} -> "
                      f"{x['goals_for_last'].text('{:.2f}')} | "
                      f"{x['goals_against_first'].text('{:.2f}')} -> "
                      f"{x['goals_against_last'].text('{:.2f}')} |")
     L.append("")
+    carry = min(CARRY_GAMES, cfg.games_per_stage)
     L.append("## Carry-over between stages\n")
-    L.append(f"Mean score-rate of the first {CARRY_GAMES} games against each new opponent with "
+    L.append(f"Mean score-rate of the first {carry} games against each new opponent with "
              "the table carried from the previous stages, beside a fresh (uniform) table "
              "learning against the same opponent from scratch.\n")
     L.append("| stage | carried table | fresh table | difference | carried helps? |")
     L.append("|---|---|---|---|---|")
     for s in range(1, len(stages)):
-        c = A.carry_over(rows, fresh, s, CARRY_GAMES)
+        c = A.carry_over(rows, fresh, s, carry)
         if c:
             L.append(f"| {c['opponent']} | {c['carried'].text()} | {c['fresh'].text()} | "
                      f"{c['difference'].text()} | "
@@ -201,14 +282,35 @@ def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, exec
     L.append("![formation](formation.png)\n")
     L.append("Diamond share: the fraction of ticks (last game of each stage) with exactly one "
              "attacker, the player nearest the ball, two supporters on opposite sides of the "
-             "ball and one defender behind it.\n")
-    L.append("| stage | diamond share | mean position by action (dx, mean abs dy), m |")
+             "ball and one defender behind it. Positions are relative to the ball in the "
+             "team's own frame (it attacks +x; dy > 0 is to its left).\n")
+    L.append("| stage | diamond share | mean position by action (dx, dy), m |")
     L.append("|---|---|---|")
     for s, (opp, _) in enumerate(stages):
         f = A.formation_summary(formations, s)
         if f:
-            pos = "; ".join(f"{a} ({v['dx']:+.2f}, {v['dy_abs']:.2f})"
+            pos = "; ".join(f"{a} ({fmt2(v['dx'])}, {fmt2(v['dy'])})"
                             for a, v in f["actions"].items())
             L.append(f"| {opp} | {f['diamond'].text('{:.3f}')} | {pos} |")
     L.append("")
+    if n_recordings:
+        L.append("## Recorded games\n")
+        L.append(f"{n_recordings} games are recorded in `recordings/` (the first and last game "
+                 "of every stage and seed, and of the frozen evaluation), each with the "
+                 "learner's table at every tick: `antsoccer view RUN_DIR` lists and plays "
+                 "them with the learner's state, action and table overlays.\n")
     return "\n".join(L) + "\n"
+
+
+def _kickoff_note() -> str:
+    """What K = 0 means with the learner's schedule today (epsilon = K ** (t / tau) is 1 at
+    t = 0, as 0 ** 0 = 1: then the kick-off decisions are random)."""
+    from antsoccer.learning.qlambda import epsilon_at
+
+    eps0 = float(epsilon_at(0.0, 0.0, 10.0))
+    return (f"; the learner's epsilon at t = 0 is still {eps0:g}, so the kick-off decisions "
+            "are random" if eps0 > 0 else "")
+
+
+def fmt2(x: float) -> str:
+    return A.fmt(x, "{:+.2f}")

@@ -117,10 +117,23 @@ def run_units(store: ResultsStore, units: list[tuple[str, int, UnitSpec]], execu
         handle = executor.submit(play_chunk, combo, seed, spec.to_dict(), ckpt, chunk)
         in_flight[handle] = (combo, seed, spec)
 
+    def start_of(combo, seed, spec):
+        """(ready, checkpoint): a unit that starts from another's stage table waits for it."""
+        ckpt = store.checkpoint(combo, seed)
+        if ckpt is None and spec.start_from:
+            ckpt = store.stage_table(spec.start_from[0], seed, int(spec.start_from[1]))
+            return ckpt is not None, ckpt
+        return True, ckpt
+
     def fill():
-        while queue and len(in_flight) < executor.workers:
-            combo, seed, spec = queue.pop(0)
-            ckpt = store.checkpoint(combo, seed)
+        i = 0
+        while i < len(queue) and len(in_flight) < executor.workers:
+            combo, seed, spec = queue[i]
+            ready, ckpt = start_of(combo, seed, spec)
+            if not ready:
+                i += 1
+                continue
+            queue.pop(i)
             if ckpt is not None and ckpt.index >= spec.total_games:
                 store.finish_unit(combo, seed)
                 continue
@@ -128,6 +141,8 @@ def run_units(store: ResultsStore, units: list[tuple[str, int, UnitSpec]], execu
 
     try:
         fill()
+        if queue and not in_flight:
+            raise AntsoccerError(f"units waiting for a table no unit makes: {queue[0][:2]}")
         while in_flight:
             for handle in executor.wait_any(set(in_flight)):
                 combo, seed, spec = in_flight.pop(handle)
@@ -140,6 +155,9 @@ def run_units(store: ResultsStore, units: list[tuple[str, int, UnitSpec]], execu
                 else:
                     submit(combo, seed, spec, ckpt)
             fill()
+            if queue and not in_flight:
+                raise AntsoccerError(f"units waiting for a table no unit makes: "
+                                     f"{queue[0][:2]}")
     except BaseException:
         executor.shutdown(cancel=True)
         raise

@@ -16,6 +16,13 @@ Tables (plain SQLite; read them with ``sqlite3`` or ``pandas.read_sql``):
   games, so a killed run resumes exactly where its rows end.
 - ``formations(combo, seed, stage, game, n_ticks, n_players, data)``: each field player's
   (action, dx, dy) relative to the ball per tick (float32 bytes), for the formation study.
+- ``stage_tables(combo, seed, stage, games_played, n_states, q)``: the learner's table at
+  the end of each stage (an evaluation unit starts from one of them).
+
+Recorded games (units with ``record``) are files beside the database:
+``recordings/<combo>/seed<seed>/s<stage>-<opponent>-game<NNN>.npz`` (NNN counts from 1),
+written before the rows of their chunk are committed, so a resumed run rewrites them
+identically and never lists a game whose row is missing.
 """
 
 from __future__ import annotations
@@ -56,7 +63,19 @@ CREATE TABLE IF NOT EXISTS formations (
     combo TEXT NOT NULL, seed INTEGER NOT NULL, stage INTEGER NOT NULL, game INTEGER NOT NULL,
     n_ticks INTEGER NOT NULL, n_players INTEGER NOT NULL, data BLOB NOT NULL,
     PRIMARY KEY (combo, seed, stage, game));
+CREATE TABLE IF NOT EXISTS stage_tables (
+    combo TEXT NOT NULL, seed INTEGER NOT NULL, stage INTEGER NOT NULL,
+    games_played INTEGER NOT NULL, n_states INTEGER NOT NULL, q BLOB NOT NULL,
+    PRIMARY KEY (combo, seed, stage));
 """
+
+RECORDINGS = "recordings"
+
+
+def recording_name(combo: str, seed: int, stage: int, opponent: str, game: int) -> str:
+    """The recording's path relative to the run directory (see the module docstring)."""
+    return f"{RECORDINGS}/{combo}/seed{seed}/s{stage}-{opponent}-game{game + 1:03d}.npz"
+
 
 GAME_COLUMNS = ("combo", "seed", "stage", "game", "opponent", "game_seed", "own_goals",
                 "opp_goals", "score_rate", "own_goal_ticks", "opp_goal_ticks", "action_counts",
@@ -176,10 +195,18 @@ class ResultsStore:
         return Checkpoint(int(row[0]), int(row[1]), q)
 
     def add_games(self, rows: list[dict], ckpt, formations=()) -> None:
-        """Rows of consecutive games of one unit and the checkpoint after them, atomically."""
+        """Rows of consecutive games of one unit and the checkpoint after them, atomically.
+
+        formations: a :class:`~antsoccer.experiments.curriculum.ChunkExtras` (or a plain
+        list of formation samples); its recordings are saved first, its stage tables in the
+        same transaction as the rows."""
         if not rows:
             return
         combo, seed = rows[0]["combo"], rows[0]["seed"]
+        opponents = {r["stage"]: r["opponent"] for r in rows}
+        for stage, game, rec in getattr(formations, "recordings", ()):
+            rec.save(self.path.parent / recording_name(combo, seed, stage, opponents[stage],
+                                                       game))
         values = []
         for r in rows:
             r = dict(r)
@@ -197,7 +224,27 @@ class ResultsStore:
             self.db.execute("INSERT OR REPLACE INTO formations VALUES (?, ?, ?, ?, ?, ?, ?)",
                             (combo, seed, stage, game, data.shape[0], data.shape[1],
                              data.tobytes()))
+        for stage, played, table in getattr(formations, "stage_tables", ()):
+            t = np.ascontiguousarray(table, dtype="<f8")
+            self.db.execute("INSERT OR REPLACE INTO stage_tables VALUES (?, ?, ?, ?, ?, ?)",
+                            (combo, seed, stage, played, t.shape[0], t.tobytes()))
         self.db.execute("COMMIT")
+
+    def stage_table(self, combo: str, seed: int, stage: int):
+        """The Checkpoint (index 0) holding unit (combo, seed)'s table after `stage`, or None
+        while that stage is not finished."""
+        from antsoccer.experiments.curriculum import Checkpoint
+
+        row = self.db.execute("SELECT games_played, n_states, q FROM stage_tables WHERE "
+                              "combo=? AND seed=? AND stage=?", (combo, seed, stage)).fetchone()
+        if row is None:
+            return None
+        q = np.frombuffer(row[2], dtype="<f8").reshape(row[1], -1).copy()
+        return Checkpoint(0, int(row[0]), q)
+
+    def recordings(self) -> list[Path]:
+        """The recorded games in the run directory, sorted."""
+        return sorted((self.path.parent / RECORDINGS).rglob("*.npz"))
 
     def finish_unit(self, combo: str, seed: int) -> None:
         self.db.execute("BEGIN")

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from antsoccer.errors import ConfigError
-from antsoccer.experiments.analysis import Interval, by_unit_stage, column
+from antsoccer.experiments.analysis import METHOD, Interval, by_unit_stage, column
 from antsoccer.experiments.curriculum import UnitSpec
 from antsoccer.experiments.runner import make_executor, run_units
 from antsoccer.experiments.store import ResultsStore
@@ -73,7 +73,7 @@ class SweepConfig:
 
 
 def unit_metrics(rows: list[dict]) -> dict[tuple[str, int], dict]:
-    """Per unit: mean score-rate and own goals per game over the second half of each stage."""
+    """Per unit: mean score-rate and goals for per game over the second half of each stage."""
     out = {}
     units: dict[tuple[str, int], list[dict]] = {}
     for r in rows:
@@ -114,14 +114,11 @@ def findings(cfg: SweepConfig, metrics) -> list[str]:
         if not a or not b:
             return
         ia, ib = Interval.of(a), Interval.of(b)
-        diff = ia.mean - ib.mean
-        # Welch-style interval of the difference of means
-        se = np.sqrt((np.var(a, ddof=1) / len(a) if len(a) > 1 else 0)
-                     + (np.var(b, ddof=1) / len(b) if len(b) > 1 else 0))
-        lo, hi = diff - 1.96 * se, diff + 1.96 * se
-        verdict = "supported" if lo > 0 else ("contradicted" if hi < 0 else "not resolved")
+        d = Interval.difference(a, b)  # each group resampled on its own
+        verdict = ("not resolved (one unit)" if d.n < 2 else "supported" if d.low > 0
+                   else "contradicted" if d.high < 0 else "not resolved")
         lines.append(f"| {label} | {ia.text('{:.2f}')} | {ib.text('{:.2f}')} | "
-                     f"{diff:+.2f} [{lo:+.2f}, {hi:+.2f}] | {verdict} |")
+                     f"{d.text('{:+.2f}')} | {verdict} |")
 
     if "K" in names:
         compare("0.5 < K < 1 scores more than K outside it", "K",
@@ -142,12 +139,13 @@ def write_outputs(store: ResultsStore, cfg: SweepConfig, out: Path, wall: float)
          f"{len(cfg.combos())} combinations x {cfg.seeds} seeds; stages "
          f"{', '.join(cfg.opponents)} with {cfg.games_per_stage} games of {cfg.length_s:g} s "
          f"each; wall time {wall:.1f} s.  Metrics over the second half of each stage; "
-         "intervals are 95% across units.\n",
+         f"Intervals: {METHOD}, over units (one value per unit). Score-rate is the paper's "
+         "Eq. 1; goals for: goals the learning team scored.\n",
          "## The paper's findings\n",
-         "| finding | own goals per game (these values) | (the others) | difference | verdict |",
+         "| finding | goals for per game (these values) | (the others) | difference | verdict |",
          "|---|---|---|---|---|", *findings(cfg, metrics), "",
          "## Every combination\n",
-         "| " + " | ".join(names) + " | score-rate | own goals per game |",
+         "| " + " | ".join(names) + " | score-rate | goals for per game |",
          "|" + "---|" * (len(names) + 2)]
     for combo in cfg.combos():
         cname = SweepConfig.combo_name(combo)
@@ -180,13 +178,14 @@ def plot(cfg: SweepConfig, metrics, path: Path) -> None:
             lo = np.array([eff[v].low for v in vals])
             hi = np.array([eff[v].high for v in vals])
             ax.errorbar(x, m, yerr=[m - lo, hi - m] if np.all(np.isfinite(lo)) else None,
-                        fmt="o-", color=colour, capsize=3, label=metric.replace("_", " "))
+                        fmt="o-", color=colour, capsize=3,
+                        label="goals for per game" if metric == "own_goals" else "score-rate")
             ax.set_xticks(x, vals)
         ax.set_xlabel(name)
         ax.axhline(0, color="#999", lw=0.7)
         if i == 0:
             ax.legend(fontsize=7)
-    fig.suptitle("Each parameter's effect, averaged over the others (95% intervals)")
+    fig.suptitle("Each parameter's effect, averaged over the others (95% bootstrap intervals)")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

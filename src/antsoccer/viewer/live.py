@@ -59,10 +59,13 @@ class LiveGame:
 
     ``table``: an experience-table file for the learning team (``braitenberg``); a
     :class:`~antsoccer.errors.ConfigError` when neither side is the learning team.
+    ``learner``: (side, LearningTeam) to play that side with a team object the caller
+    holds (its table learns in place, as in ``LearningTeam.play``); its table is the one
+    recorded.
     """
 
     def __init__(self, west: str, east: str, seed: int = 0, config: MatchConfig | None = None,
-                 table=None):
+                 table=None, learner: tuple | None = None):
         specs = [get_team(west), get_team(east)]
         names = [s.name for s in specs]
         learner_sides = [s for s in (0, 1) if names[s] == LEARNER]
@@ -71,6 +74,12 @@ class LiveGame:
                               f"{names[0]} nor {names[1]} takes a table")
         cfg = sized_config(config or MatchConfig(), *names)
         self.learners = {s: _learner(table, s) for s in learner_sides}
+        if learner is not None:
+            side, team = learner
+            if side not in learner_sides:
+                raise ConfigError(f"learner side {side} does not play {LEARNER}")
+            self.learners[side] = team
+            learner_sides = [side] + [s for s in learner_sides if s != side]
         memories = tuple(self.learners[s].memory(cfg, s, seed) if s in self.learners else None
                          for s in (0, 1))
         self.game = Game(names[0], names[1], seed, cfg, memories=memories)
@@ -162,10 +171,13 @@ class LiveGame:
 
 
 def record_game(west: str, east: str, seed: int = 0, config: MatchConfig | None = None,
-                table=None, with_table: bool = True) -> Recording:
+                table=None, with_table: bool = True, learner: tuple | None = None
+                ) -> Recording:
     """Play a game tick by tick and return its recording with commands, team_info and (when
-    a side learns and `with_table`) the learner's table at every tick."""
-    live = LiveGame(west, east, seed, config, table)
+    a side learns and `with_table`) the learner's table at every tick; ``meta
+    ["final_score"]`` is [west, east] after the last tick.  `learner`: see
+    :class:`LiveGame`."""
+    live = LiveGame(west, east, seed, config, table, learner)
     T, n = live.n_ticks, live.n
     robots = np.zeros((T, n, 3), np.float32)
     ball = np.zeros((T, 2), np.float32)
@@ -187,4 +199,5 @@ def record_game(west: str, east: str, seed: int = 0, config: MatchConfig | None 
                                 commands=commands, team_info=live.team_info)
     if tables is not None:
         rec.add_table(tables, live.table_side)
+    rec.meta["final_score"] = [int(g.st.ints[I_WEST_SCORE]), int(g.st.ints[I_EAST_SCORE])]
     return rec
