@@ -47,7 +47,7 @@ def config_from(args):
     return ReproduceConfig(seeds=args.seeds or base.seeds,
                            games_per_stage=args.games or base.games_per_stage,
                            length_s=args.length, learner=tuple(args.param),
-                           opponents=opponents or base.opponents)
+                           opponents=opponents or base.opponents, eval_games=base.eval_games)
 
 
 def run(args) -> int:

@@ -51,6 +51,17 @@ def _seeds(n: int) -> str:
 
 
 def figure5(rows: list[dict], stages, out_dir: Path, every: int = 10) -> list[Path]:
+    """Figure 5 (see :func:`figure5_figure`) as figure5.png and figure5.svg in out_dir."""
+    plt = _pyplot()
+    fig = figure5_figure(rows, stages, every)
+    paths = [out_dir / "figure5.png", out_dir / "figure5.svg"]
+    for p in paths:
+        fig.savefig(p, dpi=120)
+    plt.close(fig)
+    return paths
+
+
+def figure5_figure(rows: list[dict], stages, every: int = 10):
     """One panel per stage, each with its own y range: every seed's 10-game score-rate
     means (light dots), the seeds' mean (dark dots) with its 95% bootstrap band across
     seeds, and the least-squares line whose slope the report tests (red)."""
@@ -93,11 +104,7 @@ def figure5(rows: list[dict], stages, out_dir: Path, every: int = 10) -> list[Pa
     fig.suptitle(f"Score-rate through the curriculum ({_seeds(n_seeds)}; each panel its own "
                  "y scale)")
     fig.tight_layout()
-    paths = [out_dir / "figure5.png", out_dir / "figure5.svg"]
-    for p in paths:
-        fig.savefig(p, dpi=120)
-    plt.close(fig)
-    return paths
+    return fig
 
 
 #: the shape the diamond share counts, for a stage where no tick is a diamond (m, own frame)
@@ -135,12 +142,21 @@ def _draw_diamond(ax, corners: dict, observed: bool) -> None:
 
 
 def formation_figure(formations, stages, out_path: Path) -> Path | None:
+    """The formation picture (see :func:`formation_plot`) as a PNG; None without data."""
+    if not formations:
+        return None
+    plt = _pyplot()
+    fig = formation_plot(formations, stages)
+    fig.savefig(out_path, dpi=110)
+    plt.close(fig)
+    return out_path
+
+
+def formation_plot(formations, stages):
     """Where the field players stand relative to the ball, by action, in the last recorded
     game(s) of each stage: the team attacks to the right; the ball is at (0, 0); big dots
     are each action's mean (dx, dy); the black outline is the mean diamond (the ticks the
     report counts as one), dashed where no tick was one (then the shape it looks for)."""
-    if not formations:
-        return None
     plt = _pyplot()
     n = len(stages)
     fig, axes = plt.subplots(1, n, figsize=(4.0 * n, 4.2), sharex=True, sharey=True,
@@ -186,6 +202,4 @@ def formation_figure(formations, stages, out_path: Path) -> Path | None:
     fig.suptitle("Field players relative to the ball by action, last game of each stage "
                  "(big dots: mean dx, dy)")
     fig.tight_layout(rect=(0, 0.08, 1, 1))
-    fig.savefig(out_path, dpi=110)
-    plt.close(fig)
-    return out_path
+    return fig

@@ -138,7 +138,7 @@ def write_outputs(store: ResultsStore, cfg: SweepConfig, out: Path, wall: float)
     L = ["# Hyper-parameter sweep\n",
          f"{len(cfg.combos())} combinations x {cfg.seeds} seeds; stages "
          f"{', '.join(cfg.opponents)} with {cfg.games_per_stage} games of {cfg.length_s:g} s "
-         f"each; wall time {wall:.1f} s.  Metrics over the second half of each stage; "
+         f"each; wall time {wall:.1f} s.  Metrics over the second half of each stage.  "
          f"Intervals: {METHOD}, over units (one value per unit). Score-rate is the paper's "
          "Eq. 1; goals for: goals the learning team scored.\n",
          "## The paper's findings\n",
