@@ -202,10 +202,10 @@ def test_figure5_legend_names_the_seeds_and_the_tested_line():
 
     stages, rows = panel_rows()
     fig = figure5_figure(rows, stages)
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert any(lab.startswith("each seed") for lab in labels)
+    assert any("least-squares line" in lab for lab in labels)
     for ax in fig.axes[:2]:
-        labels = [t.get_text() for t in ax.get_legend().get_texts()]
-        assert any(lab.startswith("each seed") for lab in labels)
-        assert any("least-squares line" in lab for lab in labels)
         line = next(ln for ln in ax.get_lines() if "least-squares" in str(ln.get_label()))
         y = np.asarray(line.get_ydata(), dtype=float)
         assert np.allclose(np.diff(y, 2), 0, atol=1e-9)  # straight, not a quadratic
@@ -239,7 +239,7 @@ def test_formation_plot_keys_the_ball_and_draws_signed_dy_and_the_diamond():
     fig = formation_plot([(0, 0, 0, f)], (("brian", 1),))
     fig.canvas.draw()
     labels = [t.get_text() for t in fig.legends[0].get_texts()]
-    assert "ball (origin)" in labels and "mean diamond" in labels
+    assert "ball (origin)" in labels and "mean diamond (its ticks)" in labels
     assert BALL["color"] not in ACTION_COLOURS
     ax = fig.axes[0]
     defend = [ln for ln in ax.get_lines() if ln.get_marker() == "o"

@@ -71,6 +71,7 @@ def figure5_figure(rows: list[dict], stages, every: int = 10):
     fig, axes = plt.subplots(1, n, figsize=(4.2 * n, 3.9), squeeze=False)
     letters = "abcdefghijklmnop"
     n_seeds = 0
+    keys: dict = {}
     for s, (opponent, _games) in enumerate(stages):
         ax = axes[0, s]
         games = [column(g, "score_rate") for (seed, st), g in sorted(groups.items()) if st == s]
@@ -83,27 +84,40 @@ def figure5_figure(rows: list[dict], stages, every: int = 10):
             m = min(len(c) for c in curves)
             arr = np.array([c[:m] for c in curves])
             x = np.arange(m) * every_s + (every_s + 1) / 2  # each block's centre game
-            for i, c in enumerate(arr):
-                ax.plot(x, c, ".", color="#9ecae1", ms=3.5, zorder=1,
-                        label=f"each seed ({every_s}-game means)" if i == 0 else None)
+            for c in arr:
+                ax.plot(x, c, ".", color="#9ecae1", ms=3.5, zorder=1)
             mean = arr.mean(axis=0)
             if len(arr) > 1:
                 band = np.array([np.percentile(bootstrap_means(col, 2000), [2.5, 97.5])
                                  for col in arr.T])
                 ax.fill_between(x, band[:, 0], band[:, 1], color="#c6dbef", alpha=0.6,
-                                zorder=0, label="95% band of the mean")
-            ax.plot(x, mean, "o", color="#08519c", ms=4, zorder=3, label="mean of seeds")
+                                zorder=0)
+            ax.plot(x, mean, "o", color="#08519c", ms=4, zorder=3)
             lx, ly, b = trend_line(games)
-            ax.plot(lx, ly, "-", color="#d62728", lw=2, zorder=4,
-                    label=f"least-squares line ({b * 100:+.2f} per 100 games)")
-            ax.legend(loc="best", fontsize=6.5, framealpha=0.85)
+            ax.plot(lx, ly, "-", color="#d62728", lw=2, zorder=4, label="least-squares line")
+            ax.text(0.02, 0.97, f"slope {b * 100:+.2f} per 100 games", transform=ax.transAxes,
+                    va="top", fontsize=7.5, color="#d62728",
+                    bbox={"facecolor": "white", "alpha": 0.8, "edgecolor": "none"})
+            keys = {f"each seed ({every_s}-game means)": ("." , "#9ecae1"),
+                    "mean of seeds": ("o", "#08519c")}
         ax.axhline(0, color="#888", lw=0.8)
         ax.set_title(f"({letters[s]}) {opponent}")
         ax.set_xlabel("game of the stage")
         ax.set_ylabel("score-rate (Eq. 1)" if s == 0 else "score-rate")
+    if n_seeds:
+        from matplotlib.lines import Line2D
+        from matplotlib.patches import Patch
+
+        handles = [Line2D([], [], ls="", marker=mk, color=c, label=lab)
+                   for lab, (mk, c) in keys.items()]
+        handles.insert(1, Patch(color="#c6dbef", label="95% bootstrap band of the mean"))
+        handles.append(Line2D([], [], color="#d62728", lw=2,
+                              label="least-squares line (the slope the report tests)"))
+        fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8,
+                   frameon=False)
     fig.suptitle(f"Score-rate through the curriculum ({_seeds(n_seeds)}; each panel its own "
                  "y scale)")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     return fig
 
 
@@ -183,7 +197,7 @@ def formation_plot(formations, stages):
             total = sum(len(f) for f in data)
             share = ticks / total if total else float("nan")
             _draw_diamond(ax, dm if dm is not None else DIAMOND_TEMPLATE, dm is not None)
-            note = (f"diamond share {share:.3f}" if dm is not None
+            note = (f"diamond share {share:.4f} ({ticks} of {total} ticks)" if dm is not None
                     else "no diamond tick (dashed: the shape counted)")
             ax.text(0.02, 0.98, note, transform=ax.transAxes, va="top", fontsize=7)
         (hb,) = ax.plot(0, 0, "o", ms=8, zorder=7, **BALL)
@@ -195,8 +209,10 @@ def formation_plot(formations, stages):
         ax.set_xlabel("dx from ball (m; attacking +x)")
         if s == 0:
             ax.set_ylabel("dy from ball (m; + is left)")
-    (hd,) = axes[0, 0].plot([], [], "-", color="k", lw=1.2)
-    handles["mean diamond"] = hd
+    from matplotlib.lines import Line2D
+
+    handles["mean diamond (its ticks)"] = Line2D([], [], color="k", lw=1.2, marker="D", ms=4)
+    handles["the shape counted"] = Line2D([], [], color="k", lw=1.2, ls="--", alpha=0.5)
     fig.legend(list(handles.values()), list(handles), loc="lower center",
                ncol=len(handles), fontsize=8, frameon=False)
     fig.suptitle("Field players relative to the ball by action, last game of each stage "
