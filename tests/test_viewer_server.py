@@ -424,3 +424,25 @@ def test_watch_refuses_a_table_nobody_takes(tmp_path, capsys):
     (tmp_path / "bad.json").write_text("{not json")
     one_line(capsys, ["watch", "braitenberg", "null", "--table", str(tmp_path / "bad.json")])
     assert "unknown team" in one_line(capsys, ["watch", "nobody", "null"])
+
+
+def test_live_game_waits_for_its_first_client():
+    """`watch` opened late still shows the kick-off: the clock starts with the first client."""
+    app = LiveApp(FakeGame, title="fake", speed=32.0, playing=True)
+    server = make_server(app)
+    serve_in_thread(server)
+    try:
+        time.sleep(0.5)  # at x32 an unwatched clock would have played ~300 ticks by now
+        st = app.state()
+        assert st["tick"] == 1 and st["waiting"] and not st["over"]  # frame 0 only
+        s = open_stream(server)
+        try:
+            read_events(s, 3)
+            deadline = time.monotonic() + 5
+            while app.state()["tick"] <= 1 and time.monotonic() < deadline:
+                time.sleep(0.02)
+            assert app.state()["tick"] > 1 and not app.state()["waiting"]
+        finally:
+            s.close()
+    finally:
+        shutdown(server)

@@ -205,7 +205,10 @@ def _frame_json(fr: dict) -> str:
 class LiveApp:
     """Live mode: one game, stepped by a thread at real time x speed; every client of the
     stream sees the same game.  ``make_game()`` returns a fresh
-    :class:`~antsoccer.viewer.live.LiveGame` (called at start and on restart)."""
+    :class:`~antsoccer.viewer.live.LiveGame` (called at start and on restart).
+
+    The clock starts when the first client opens the stream (or sends a control): a page
+    opened late still sees the kick-off, not "game over"."""
 
     mode = "live"
 
@@ -222,6 +225,7 @@ class LiveApp:
         self.restart_requested = False
         self.version = 0
         self.error = None
+        self.watched = False  # no client yet: the clock waits at the kick-off
         # errors (a bad table...) surface here, before serving; the first step (frame 0)
         # also compiles the kernels, before the clock runs
         self._install(make_game())
@@ -262,11 +266,19 @@ class LiveApp:
     def _state(self) -> dict:  # with self.cond held
         return {"playing": self.playing, "speed": self.speed, "tick": self.game.tick,
                 "over": self.game.over, "game": self.game_no, "error": self.error,
-                "n_ticks": self.game.n_ticks, "version": self.version}
+                "n_ticks": self.game.n_ticks, "version": self.version,
+                "waiting": not self.watched}
+
+    def _first_client(self) -> None:  # with self.cond held
+        if not self.watched:
+            self.watched = True
+            self.version += 1
+            self.wake.set()
 
     def control(self, cmd: str, value=None) -> dict:
         """Apply one control command; a ConfigError for a bad one."""
         with self.cond:
+            self._first_client()
             if cmd == "play":
                 self.playing = True
             elif cmd == "pause":
@@ -320,7 +332,7 @@ class LiveApp:
         game = self.game
         now = time.monotonic()
         with self.cond:
-            playing, steps = self.playing, self.pending_steps
+            playing, steps = self.playing and self.watched, self.pending_steps
             self.pending_steps = 0
             dt_tick = game.dt / self.speed
         if playing and not game.over:
@@ -357,6 +369,8 @@ class LiveApp:
         game_no = -1
         sent = 0
         version = -1
+        with self.cond:
+            self._first_client()
         while not self.closed:
             out = []
             with self.cond:
@@ -608,7 +622,9 @@ def shutdown(server: ViewerServer) -> None:
 def run_until_interrupted(server: ViewerServer, open_browser: bool = False,
                           out=sys.stdout) -> int:
     """Serve until Ctrl-C; print the URL first (and open it when asked)."""
-    print(f"antsoccer viewer at {server.url}  (Ctrl-C to stop)", file=out, flush=True)
+    live = getattr(getattr(server.RequestHandlerClass, "app", None), "mode", "") == "live"
+    wait = "; the game starts when the page opens" if live else ""
+    print(f"antsoccer viewer at {server.url}  (Ctrl-C to stop{wait})", file=out, flush=True)
     if open_browser:
         import webbrowser
 
