@@ -59,7 +59,7 @@ def test_png_and_gif(rec_file, tmp_path, capsys):
     assert near(img, LB_WEST).sum() > 50 and near(img, LB_EAST).sum() > 50
     g = Image.open(gif)
     assert g.n_frames == 21  # 2 s at 10 fps
-    assert g.size == img.size
+    assert g.size[0] == img.size[0] and g.size[1] >= img.size[1]  # a longer colour key
 
 
 LB_WEST, LB_EAST = (40, 110, 230), (235, 190, 30)

@@ -281,3 +281,52 @@ def test_live_page(browser, tmp_path):
         page.close()
     finally:
         shutdown(server)
+
+
+def bunched_recording(table: bool):
+    """A synthetic game in which all ten robots stand within 0.3 m of the ball."""
+    rec = synthetic_recording(seconds=4.0, seed=5, table=table)
+    rng = np.random.default_rng(0)
+    T, n = rec.robots.shape[:2]
+    rec.robots[:, :, 0] = rec.ball[:, None, 0] + rng.uniform(-0.3, 0.3, (1, n))
+    rec.robots[:, :, 1] = rec.ball[:, None, 1] + rng.uniform(-0.3, 0.3, (1, n))
+    return rec
+
+
+def test_labels_are_words_and_never_overlap(browser, tmp_path):
+    runs = tmp_path / "bunch"
+    bunched_recording(True).save(runs / "a-with-table.npz")
+    bunched_recording(False).save(runs / "b-no-table.npz")
+    server = serve(ViewApp(runs))
+    try:
+        page, errors = open_page(browser, server.url)
+        page.keyboard.press("Space")
+        page.wait_for_selector("body[data-playing='0']")
+        page.wait_for_timeout(300)
+        st = page.evaluate("window.antsoccerViewer.state()")
+        words = {"attack", "support", "defend", "pass-cl", "pass-fw", "goalie",
+                 "attacker", "defender"}
+        assert st["labels"], "no labels drawn"
+        assert {lab["text"] for lab in st["labels"]} <= words
+        boxes = [lab["box"] for lab in st["labels"]]
+        for i, a in enumerate(boxes):
+            for b in boxes[i + 1:]:
+                assert not (a[0] < b[2] and a[2] > b[0] and a[1] < b[3] and a[3] > b[1]), (a, b)
+        # the robots panel says the state in words
+        state_cell = page.locator("#robots tbody tr td").nth(3).inner_text()
+        assert state_cell.startswith("ball in cell") and "nearest" in state_cell
+        # the legend explains heading lines, force vectors and ring colours
+        legend = page.locator("#legend-panel").inner_text()
+        assert "heading" in legend and "force vector" in legend and "attack" in legend
+        heat = page.locator("label", has=page.locator("[data-overlay=heatmap]"))
+        assert heat.is_visible()  # this game carries a table
+        page.evaluate("window.scrollTo(0, 0)")
+        shot(page, tmp_path, "viewer-bunched")
+        page.click("#games li[data-id='1']")
+        page.wait_for_function("() => document.body.dataset.game === '1'")
+        page.wait_for_selector("body[data-table='0']")
+        assert not heat.is_visible()  # no table: no heatmap offered
+        assert not errors, errors
+        page.close()
+    finally:
+        shutdown(server)

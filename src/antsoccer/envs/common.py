@@ -205,7 +205,7 @@ class Renderer:
             np.zeros((1, 2), np.float32), np.zeros((1, 2), np.int16),
             np.zeros((1, n, 2), np.int16), [], b.players,
             commands=np.zeros((1, n, 2), np.float32), team_info=infos)
-        self._painter = FieldPainter(self._rec, width=self.width)
+        self._painter = FieldPainter(self._rec, width=self.width, overlays=("actions",))
 
     def image(self, g: int = 0):
         if self._painter is None:
@@ -217,19 +217,9 @@ class Renderer:
         rec.score[0] = fr["score"]
         rec.aux[0] = fr["aux"]
         rec.commands[0] = fr["commands"]
-        img = self._painter.frame(0, overlays=("actions",) if self.b.config.control == "macro"
-                                  else ())
-        # the header band again, with the game's clock (the painter's frame 0 shows 0:00.0)
-        from PIL import ImageDraw
-
-        t = fr["t"] * self.b.ph.dt
-        west, east = rec.meta["teams"]
-        ws, es = (int(v) for v in fr["score"])
-        d = ImageDraw.Draw(img)
-        d.rectangle([0, 0, self._painter.width, 26], fill=(15, 15, 15))
-        d.text((8, 7), f"{west} {ws} - {es} {east}    {int(t // 60)}:{t % 60:04.1f}",
-               fill=(255, 255, 255), font=self._painter.font)
-        return img
+        t = fr["t"] * self.b.ph.dt  # the game's clock (frame 0 of the painter's recording)
+        return self._painter.frame(0, overlays=("actions",) if self.b.config.control == "macro"
+                                   else (), clock_s=t)
 
     def render(self, g: int = 0):
         if self.mode is None:

@@ -51,7 +51,7 @@ def export(rec: Recording, out: str | Path, start_s=None, stop_s=None, width: in
     first, last = frame_range(rec, start_s, stop_s)
     ffmpeg = _imageio_ffmpeg() if suffix == ".mp4" else None
     fps = fps or (20 if suffix == ".mp4" else 10)
-    painter = FieldPainter(rec, width=width)
+    painter = FieldPainter(rec, width=width, overlays=overlays)
     out.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=out.name + ".", suffix=suffix, dir=out.parent)
     os.close(fd)

@@ -21,6 +21,10 @@ ACTION_COLOURS = ((235, 55, 55), (0, 215, 215), (175, 95, 240), (255, 255, 255),
 ROLE_COLOURS = ((150, 150, 150), (235, 55, 55), (175, 95, 240), (255, 85, 200))
 CLOSEST_NAMES = ("me", "teammate", "opponent")
 DOMINANCE_NAMES = ("equal", "theirs", "ours")
+#: the state in words (viewers): who is nearest the ball, who outnumbers whom in its cell
+CLOSEST_WORDS = ("I am nearest the ball", "a teammate is nearest", "an opponent is nearest")
+DOMINANCE_WORDS = ("even in the ball's cell", "more of them in the ball's cell",
+                   "more of us in the ball's cell")
 MAX_GRID = 12
 
 
@@ -77,10 +81,12 @@ def decode_state(index: int, rows: int, cols: int) -> tuple[int, int, int, int, 
 
 
 def state_text(index: int, rows: int, cols: int) -> str:
+    """A state in words: "ball in cell 4; an opponent is nearest; more of us in the ball's
+    cell" (cells numbered in the team's own frame, 0 at its own goal's left corner)."""
     if not 0 <= int(index) < rows * cols * 9:
         return "-"
     cell, _, _, cl, dom = decode_state(index, rows, cols)
-    return f"c{cell} {CLOSEST_NAMES[cl]} {DOMINANCE_NAMES[dom]}"
+    return f"ball in cell {cell}; {CLOSEST_WORDS[cl]}; {DOMINANCE_WORDS[dom]}"
 
 
 def cell_of(x: float, y: float, L: float, W: float, rows: int, cols: int) -> tuple[int, int]:
@@ -112,4 +118,5 @@ def page_labels() -> dict:
         "roles": list(MARKET_ROLES),
         "role_colours": [_hex(c) for c in ROLE_COLOURS],
         "closest": list(CLOSEST_NAMES), "dominance": list(DOMINANCE_NAMES),
+        "closest_words": list(CLOSEST_WORDS), "dominance_words": list(DOMINANCE_WORDS),
     }

@@ -160,12 +160,13 @@
   const ownCell = (r, c, rows, cols, side) =>
     side === 1 ? (rows - 1 - r) * cols + (cols - 1 - c) : r * cols + c;
 
-  function stateText(s, rows, cols, long) {
+  /** A state in words: "ball in cell 4 (row 1, col 1); an opponent is nearest; ...". */
+  function stateText(s, rows, cols) {
     if (!(s >= 0 && s < rows * cols * 9)) return "-";
     const cell = Math.floor(s / 9), cl = Math.floor(s / 3) % 3, dom = s % 3;
     const lb = S.labels;
-    return long ? `cell ${cell} (r${Math.floor(cell / cols)},c${cell % cols}) · ${lb.closest[cl]} · ${lb.dominance[dom]}`
-      : `c${cell} ${lb.closest[cl]} ${lb.dominance[dom]}`;
+    return `ball in cell ${cell} (row ${Math.floor(cell / cols)}, col ${cell % cols}); ` +
+      `${lb.closest_words[cl]}; ${lb.dominance_words[dom]}`;
   }
 
   /** [colour, label, detail] of robot k at tick t for the enabled overlays, or null. */
@@ -176,7 +177,7 @@
       if (!(a0 >= 0 && a0 < lb.action_short.length)) return null;
       const [rows, cols] = info.grid;
       return [lb.action_colours[a0], lb.action_short[a0],
-        a0 === 5 ? "" : stateText(a1, rows, cols, forTable)];
+        a0 === 5 ? "" : stateText(a1, rows, cols)];
     }
     if (info.kind === "market" && (forTable || S.overlays.roles)) {
       const roles = info.roles || lb.roles;
@@ -221,6 +222,7 @@
       }
     }
     const fs = Math.max(9, Math.round(rr * 1.05));
+    const tags = [];
     for (let k = 0; k < N; k++) {
       const x = G.robots[(t * N + k) * 3], y = G.robots[(t * N + k) * 3 + 1], h = G.robots[(t * N + k) * 3 + 2];
       const [cx, cy] = px(x, y);
@@ -239,16 +241,9 @@
       d.fillStyle = k < G.nWest ? "#fff" : "#111";
       d.font = `bold ${fs}px system-ui, sans-serif`; d.textAlign = "center"; d.textBaseline = "middle";
       d.fillText(String(G.players[k] ?? k), cx - 0.1 * rr * Math.cos(h), cy + 0.1 * rr * Math.sin(h) + 1);
-      if (tag) {
-        d.font = `bold ${Math.max(9, Math.round(fs * 0.8))}px system-ui, sans-serif`;
-        d.textBaseline = "top";
-        label(d, tag[1], cx, cy + rr + 6, tag[0]);
-        if (tag[2]) {
-          d.font = `${Math.max(8, Math.round(fs * 0.7))}px system-ui, sans-serif`;
-          label(d, tag[2], cx, cy + rr + 7 + fs * 0.85, "#e8e8e8");
-        }
-      }
+      if (tag) tags.push([cx, cy, tag]);
     }
+    placeLabels(d, tags, rr, Math.max(10, Math.round(fs * 0.85)));
     drawGridLabel(d);
     const [bx, by] = px(G.ball[t * 2], G.ball[t * 2 + 1]);
     const br = Math.max(0.02 * g.scale, 3);
@@ -261,6 +256,31 @@
       g.w - 8, MARGIN * g.scale * 0.5);
     drawHeat(t);
     updateDom();
+  }
+
+  /** The robots' action / role words, each put where it overlaps no robot and no other
+  label: below the robot, else above, right, left, or further out; left out (the ring's
+  colour still tells) when there is no room.  The state's words are in the robots panel. */
+  function placeLabels(d, tags, rr, size) {
+    d.font = `bold ${size}px system-ui, sans-serif`;
+    d.textBaseline = "middle";
+    const boxes = tags.map(([x, y]) => [x - rr - 3, y - rr - 3, x + rr + 3, y + rr + 3]);
+    const hit = (b) => boxes.some((o) => b[0] < o[2] && b[2] > o[0] && b[1] < o[3] && b[3] > o[1]);
+    S.labelBoxes = [];
+    for (const [x, y, tag] of tags) {
+      const w = d.measureText(tag[1]).width + 4, h = size + 2, gap = rr + 5 + h / 2;
+      const spots = [[0, gap], [0, -gap], [rr + 5 + w / 2, 0], [-(rr + 5 + w / 2), 0],
+        [0, gap + h], [0, -gap - h], [rr + w / 2, gap], [-(rr + w / 2), gap],
+        [rr + w / 2, -gap], [-(rr + w / 2), -gap]];
+      for (const [dx, dy] of spots) {
+        const b = [x + dx - w / 2, y + dy - h / 2, x + dx + w / 2, y + dy + h / 2];
+        if (hit(b)) continue;
+        boxes.push(b);
+        label(d, tag[1], x + dx, y + dy, tag[0]);
+        S.labelBoxes.push({ text: tag[1], box: b.map((v) => Math.round(v * 10) / 10) });
+        break;
+      }
+    }
   }
 
   function label(d, text, x, y, colour) {
@@ -614,6 +634,10 @@
   // ---------------------------------------------------------------- sources --------
   function showGame(G) {
     S.G = G; S.cur = 0; S.robotsKey = "";
+    // the table heatmap is offered only when the game carries the learner's table
+    const heat = document.querySelector('[data-overlay="heatmap"]');
+    if (heat) heat.closest("label").hidden = !G.table;
+    document.body.dataset.table = G.table ? "1" : "0";
     $("west-name").textContent = G.teams[0]; $("east-name").textContent = G.teams[1];
     $("scrub").max = String(G.T - 1);
     layout(); drawGoalMarks();
@@ -691,10 +715,29 @@
     window.addEventListener("resize", () => { layout(); });
   }
 
+  /** The colour key of the rings: actions, then MarketTeam's roles. */
+  function colourKey(lb) {
+    const key = $("colour-key");
+    key.textContent = "";
+    const add = (names, colours, head) => {
+      key.appendChild(document.createTextNode(head));
+      names.forEach((name, i) => {
+        const chip = document.createElement("span");
+        chip.className = "tag"; chip.style.background = colours[i % colours.length];
+        key.appendChild(chip);
+        key.appendChild(document.createTextNode(name + "  "));
+      });
+    };
+    add(lb.action_short, lb.action_colours, "actions: ");
+    key.appendChild(document.createElement("br"));
+    add(lb.roles, lb.role_colours, "roles: ");
+  }
+
   function start() {
     wire();
     fetch("/api/session").then((r) => r.json()).then((sess) => {
       S.mode = sess.mode; S.labels = sess.labels;
+      colourKey(sess.labels);
       document.body.dataset.mode = sess.mode;
       $("mode-badge").textContent = sess.mode === "live" ? "live" : "recording";
       $("title").textContent = sess.title || "";
@@ -727,7 +770,8 @@
   window.antsoccerViewer = {
     state: () => ({ mode: S.mode, tick: S.cur, avail: S.G ? S.G.avail : 0, playing: S.playing,
       speed: S.speed, follow: S.follow, goals: S.G ? S.G.goals.map((g) => g.slice()) : [],
-      overlays: Object.assign({}, S.overlays), recording: S.recId }),
+      overlays: Object.assign({}, S.overlays), recording: S.recId,
+      labels: (S.labelBoxes || []).slice(), robots: S.G ? S.G.N : 0 }),
   };
   start();
 })();
