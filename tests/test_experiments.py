@@ -115,6 +115,12 @@ def test_reproduce_outputs_exist_and_are_well_formed(tmp_path, capsys):
     for section in ("paper's claims", "Carry-over", "Action mix", "Formation", "Wall time"):
         assert section in report
     summary = json.loads((out / "summary.json").read_text())
+    # the run opens in the viewer: its recorded games are listed
+    from antsoccer.viewer.server import ViewApp
+
+    listed = [e["name"] for e in ViewApp(out).entries]
+    assert listed and listed == summary["recordings"]
+    assert "recordings/paper/seed1/s1-null-game001.npz" in listed
     assert [s["opponent"] for s in summary["stages"]] == ["empty", "null"]
     assert len(summary["stages"][0]["seeds"]) == 2
     assert {"first30_mean_score_rate", "last30_mean_score_rate", "goals_for",

@@ -263,3 +263,35 @@ def test_formation_plot_draws_the_counted_shape_when_no_tick_is_a_diamond():
     dashed = [ln for ln in fig.axes[0].get_lines() if ln.get_linestyle() == "--"]
     assert dashed
     plt.close(fig)
+
+
+# -- the frozen evaluation unit -------------------------------------------------------------
+
+def test_frozen_evaluation_follows_the_brian_stage():
+    from antsoccer.experiments import reproduce as R
+
+    cfg = ReproduceConfig(seeds=2, games_per_stage=5, opponents=("empty", "brian", "market"),
+                          eval_games=7)
+    frozen = [(c, s, u) for c, s, u in cfg.units() if c == R.FROZEN]
+    assert [s for _, s, _ in frozen] == [0, 1]
+    spec = frozen[0][2]
+    assert spec.freeze and spec.start_from == (R.PAPER, 1) and spec.stages == (("brian", 7),)
+    assert spec.seed_offset == 10**6 and spec.learner["exploration_k"] == 0.0
+    paper = next(u for c, _, u in cfg.units() if c == R.PAPER)
+    assert paper.record and {k: v for k, v in spec.learner.items() if k != "exploration_k"} \
+        == {k: v for k, v in R.ReproduceConfig(seeds=2).frozen_spec().learner.items()
+            if k != "exploration_k"}
+    assert ReproduceConfig(opponents=("empty", "null")).frozen_spec() is None
+    assert ReproduceConfig.quick().eval_games < ReproduceConfig().eval_games
+
+
+def test_evaluation_seeds_never_repeat_a_training_seed(monkeypatch):
+    from antsoccer.errors import ConfigError
+    from antsoccer.experiments import reproduce as R
+    from antsoccer.experiments.curriculum import game_seed
+
+    cfg = ReproduceConfig(seeds=1, games_per_stage=5, opponents=("brian",), eval_games=3)
+    cfg.units()  # the default offset clashes with nothing
+    monkeypatch.setattr(R, "EVAL_SEED_OFFSET", game_seed(R.PAPER, 0, 3) - 1)
+    with pytest.raises(ConfigError, match="also a training seed"):
+        cfg.units()
