@@ -311,11 +311,11 @@ class FieldPainter:
         for i in range(1, cols):
             gx, gy0 = self.px(-L + 2 * L * i / cols, W)
             _, gy1 = self.px(0, -W)
-            _dashed(d, (gx, gy0), (gx, gy1), GRID_COLOUR + (220,), dash)
+            _dashed(d, (gx, gy0), (gx, gy1), GRID_COLOUR + (255,), dash)
         for j in range(1, rows):
             gx0, gy = self.px(-L, -W + 2 * W * j / rows)
             gx1, _ = self.px(L, 0)
-            _dashed(d, (gx0, gy), (gx1, gy), GRID_COLOUR + (220,), dash)
+            _dashed(d, (gx0, gy), (gx1, gy), GRID_COLOUR + (255,), dash)
         text = f"W {counts[0]} : {counts[1]} E"
         if self.learner is not None:
             text = (f"ball cell {LB.own_cell_index(r, c, rows, cols, self.learner)}  "
