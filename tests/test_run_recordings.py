@@ -107,3 +107,15 @@ def test_interrupted_run_resumes_to_the_same_rows_and_recordings(whole, tmp_path
         for pa, pb in zip(ra, rb):
             x, y = Recording.load(pa), Recording.load(pb)
             assert np.array_equal(x.robots, y.robots) and np.array_equal(x.table, y.table)
+
+
+def test_recordings_are_listed_in_natural_order(tmp_path):
+    from antsoccer.viewer.sample import synthetic_recording
+    from antsoccer.viewer.server import ViewApp
+
+    rec = synthetic_recording(seconds=1.0)
+    for seed in (10, 2, 1):
+        for game in (10, 9):
+            rec.save(tmp_path / "recordings" / f"seed{seed}" / f"game{game}.npz")
+    names = [e["name"] for e in ViewApp(tmp_path).entries]
+    assert names == [f"recordings/seed{s}/game{g}.npz" for s in (1, 2, 10) for g in (9, 10)]

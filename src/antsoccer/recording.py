@@ -222,6 +222,14 @@ class Recording:
         return rec
 
 
+def natural_key(path) -> list:
+    """Sort key for recording paths: numbers compare as numbers (seed2 before seed10)."""
+    import re
+
+    return [(0, int(part), "") if part.isdigit() else (1, 0, part)
+            for part in re.split(r"(\d+)", Path(path).as_posix())]
+
+
 def _check_meta(path, meta: dict) -> None:
     """The meta keys every reader relies on (a foreign or hand-made file may lack them)."""
     try:

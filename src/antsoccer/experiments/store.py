@@ -243,8 +243,10 @@ class ResultsStore:
         return Checkpoint(0, int(row[0]), q)
 
     def recordings(self) -> list[Path]:
-        """The recorded games in the run directory, sorted."""
-        return sorted((self.path.parent / RECORDINGS).rglob("*.npz"))
+        """The recorded games in the run directory, in the viewer's (natural) order."""
+        from antsoccer.recording import natural_key
+
+        return sorted((self.path.parent / RECORDINGS).rglob("*.npz"), key=natural_key)
 
     def finish_unit(self, combo: str, seed: int) -> None:
         self.db.execute("BEGIN")

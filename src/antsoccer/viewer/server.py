@@ -40,7 +40,7 @@ from urllib.parse import unquote, urlsplit
 import numpy as np
 
 from antsoccer.errors import ConfigError, FileFormatError
-from antsoccer.recording import FORMAT, VERSION, Recording
+from antsoccer.recording import FORMAT, VERSION, Recording, natural_key
 from antsoccer.viewer.labels import page_labels, side_infos
 
 HOST = "127.0.0.1"
@@ -93,7 +93,7 @@ def find_recordings(target: str | Path) -> tuple[list[Path], Path]:
     folder their names are relative to."""
     target = Path(target)
     if target.is_dir():
-        files = sorted(p for p in target.rglob("*.npz") if p.is_file())
+        files = sorted((p for p in target.rglob("*.npz") if p.is_file()), key=natural_key)
         return files[:MAX_RECORDINGS], target
     if not target.exists():
         raise FileFormatError(f"cannot read recording {str(target)!r}: no such file or folder")
