@@ -295,3 +295,31 @@ def test_evaluation_seeds_never_repeat_a_training_seed(monkeypatch):
     monkeypatch.setattr(R, "EVAL_SEED_OFFSET", game_seed(R.PAPER, 0, 3) - 1)
     with pytest.raises(ConfigError, match="also a training seed"):
         cfg.units()
+
+
+# -- sweep.md -------------------------------------------------------------------------------
+
+def test_sweep_report_says_goals_for_and_keeps_count_intervals_non_negative(tmp_path):
+    import re
+
+    from antsoccer.experiments.curriculum import Checkpoint
+    from antsoccer.experiments.store import ResultsStore
+    from antsoccer.experiments.sweep import SweepConfig, write_outputs
+
+    cfg = SweepConfig(params=(("K", ("0.3", "0.7")),), seeds=2, games_per_stage=4,
+                      opponents=("empty",))
+    with ResultsStore(tmp_path / "results.sqlite", cfg.to_dict()) as st:
+        for combo in ("K=0.3", "K=0.7"):
+            for seed in range(2):
+                # rare goals: a t interval of these goals-for goes below zero
+                rows = make_rows((("empty", 4),), 1,
+                                 lambda s, st_, g, seed=seed: (1 if (g == 3 and seed) else 0, 0),
+                                 combo=combo)
+                for r in rows:
+                    r["seed"] = seed
+                st.add_games(rows, Checkpoint(4, 4, np.zeros((81, 5))))
+        text = write_outputs(st, cfg, tmp_path, 1.0).read_text()
+    assert "goals for" in text and "own goals" not in text and "bootstrap" in text
+    row = next(line for line in text.splitlines() if line.startswith("| 0.7 |"))
+    goals = row.split("|")[3]
+    assert not re.search(r"-\d", goals), row  # no negative bound on goals for
