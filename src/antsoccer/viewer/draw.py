@@ -221,11 +221,18 @@ class FieldPainter:
     def _key_layout(self, entries) -> list[tuple[int, float, tuple]]:
         """(row, x, entry) of each key entry, wrapped into rows of the image's width."""
         r = max(3, self.key_row * 0.22)
-        out, row, x = [], 0, 8.0
-        for e in entries:
+
+        def width(e):
             tw = self.key_font.getlength(e[2])
-            w = (tw if e[0] == "text" else 2 * r + 4 + tw) + 12
-            if x + w > self.width - 4 and x > 8.0:
+            return (tw if e[0] == "text" else 2 * r + 4 + tw) + 12
+
+        out, row, x = [], 0, 8.0
+        for i, e in enumerate(entries):
+            w = width(e)
+            # a group's heading stays on the row of its first entry
+            need = w + (width(entries[i + 1]) if e[0] == "text" and i + 1 < len(entries)
+                        else 0)
+            if x + need > self.width - 4 and x > 8.0:
                 row, x = row + 1, 8.0
             out.append((row, x, e))
             x += w
@@ -320,8 +327,11 @@ class FieldPainter:
         if self.learner is not None:
             text = (f"ball cell {LB.own_cell_index(r, c, rows, cols, self.learner)}  "
                     + text)
-        box = d.textbbox((x0 + 4, y0 + 3), text, font=self.label_font, stroke_width=2)
-        d.text((x0 + 4, y0 + 3), text, fill=(255, 255, 255, 255), font=self.label_font,
+        # the readout sits in the margin above the field: it never covers a robot
+        fx, fy = self.px(-L, W)
+        at = (fx, (self.band + fy) / 2)
+        box = d.textbbox(at, text, font=self.label_font, anchor="lm", stroke_width=2)
+        d.text(at, text, fill=(255, 255, 255, 255), font=self.label_font, anchor="lm",
                stroke_width=2, stroke_fill=(0, 0, 0, 255))
         if taken is not None:
             taken.append(box)

@@ -8,7 +8,7 @@
 (function () {
   const $ = (id) => document.getElementById(id);
   const COL = { west: "#286ee6", east: "#ebbe1e", ball: "#ff7814", grass: "#227834",
-    lines: "#ebf5eb", corner: "#465a46", border: "#143c1e", vector: "#ffff78" };
+    lines: "#ebf5eb", corner: "#465a46", border: "#143c1e", vector: "#ffff78", grid: "#5adcff" };
   const SPEEDS = [0.25, 0.5, 1, 2, 4, 8, 16, 32];
   const FLASH_TICKS = 12;
   const MARGIN = 0.12;
@@ -313,7 +313,8 @@
     const [x1, y1] = px(-L + 2 * L * (c + 1) / cols, -W + 2 * W * r / rows);
     d.fillStyle = `rgba(${shade},0.30)`; d.fillRect(x0, y0, x1 - x0, y1 - y0);
     d.strokeStyle = `rgb(${shade})`; d.lineWidth = 2; d.strokeRect(x0 + 1, y0 + 1, x1 - x0 - 2, y1 - y0 - 2);
-    d.strokeStyle = "rgba(255,255,255,0.55)"; d.lineWidth = 1; d.setLineDash([6, 4]);
+    // dashed cyan: never mistaken for the solid white field markings
+    d.strokeStyle = COL.grid; d.lineWidth = 1.5; d.setLineDash([8, 5]);
     for (let i = 1; i < cols; i++) {
       const [gx, gy0] = px(-L + 2 * L * i / cols, W), [, gy1] = px(0, -W);
       d.beginPath(); d.moveTo(gx, gy0); d.lineTo(gx, gy1); d.stroke();
@@ -329,15 +330,17 @@
     S.gridLabel = { text, x: x0, y: y0, x1, y1, up: r === 0 };
   }
 
-  /** The grid's readout, drawn last: a dark box in the ball cell's corner by the wall. */
+  /** The grid's readout, in the margin above the field's left half: it never covers a
+  robot (the score and clock take the right half of that margin). */
   function drawGridLabel(d) {
     const g = S.gridLabel;
     if (!g) return;
-    d.font = "600 12px system-ui, sans-serif"; d.textAlign = "left"; d.textBaseline = "middle";
-    const w = d.measureText(g.text).width + 10, h = 18;
-    const y = g.up ? g.y1 - h - 3 : g.y + 3;
-    d.fillStyle = "rgba(10,20,14,0.78)"; d.fillRect(g.x + 3, y, w, h);
-    d.fillStyle = "#fff"; d.fillText(g.text, g.x + 8, y + h / 2 + 0.5);
+    const m = MARGIN * S.geom.scale;
+    d.font = `600 ${Math.max(10, Math.min(13, Math.round(m * 0.42)))}px system-ui, sans-serif`;
+    d.textAlign = "left"; d.textBaseline = "middle";
+    const w = d.measureText(g.text).width + 10, h = Math.min(18, m - 4);
+    d.fillStyle = "rgba(10,20,14,0.78)"; d.fillRect(4, m / 2 - h / 2, w, h);
+    d.fillStyle = "#fff"; d.fillText(g.text, 9, m / 2 + 0.5);
   }
 
   // ---------------------------------------------------------------- heatmap --------
