@@ -395,6 +395,25 @@ def test_live_game_is_the_played_game():
     assert np.allclose(b.table.sum(axis=2), 1.0, atol=1e-5)
 
 
+def test_live_game_steps_are_the_recorded_game():
+    """`watch` steps LiveGame frame by frame; record_game fills arrays: the same game, the
+    same table at every tick."""
+    from antsoccer.config import MatchConfig, RulesConfig
+    from antsoccer.viewer.live import LiveGame, record_game
+
+    cfg = MatchConfig(rules=RulesConfig(length_s=4))
+    rec = record_game("braitenberg", "brian", 3, cfg)
+    live = LiveGame("braitenberg", "brian", 3, cfg)
+    t = 0
+    while (fr := live.step()) is not None:
+        assert np.array_equal(fr["robots"], rec.robots[t]) and np.array_equal(fr["aux"],
+                                                                               rec.aux[t])
+        assert np.array_equal(fr["commands"], rec.commands[t])
+        assert np.array_equal(fr["table"], rec.table[t]), t
+        t += 1
+    assert t == rec.n_ticks and live.goals() == rec.meta["goals"]
+
+
 # -- the commands' refusals --------------------------------------------------------------
 
 

@@ -21,7 +21,7 @@ import numpy as np
 from antsoccer import __version__
 from antsoccer.config import MatchConfig
 from antsoccer.errors import ConfigError
-from antsoccer.match import Game, note_goal, sized_config
+from antsoccer.match import Game, note_goal, record_commands, record_frame, sized_config
 from antsoccer.recording import FORMAT, VERSION, Recording, game_team_info
 from antsoccer.sim.physics import physics_step
 from antsoccer.sim.state import (
@@ -187,12 +187,28 @@ def record_game(west: str, east: str, seed: int = 0, config: MatchConfig | None 
     tables = None
     if with_table and live.table_side is not None:
         tables = np.zeros((T,) + live.probabilities().shape, np.float32)
-    while (fr := live.step()) is not None:
-        t = fr["t"]
-        robots[t], ball[t], score[t], aux[t], commands[t] = (
-            fr["robots"], fr["ball"], fr["score"], fr["aux"], fr["commands"])
+        q_prev, p = live.q.copy(), live.probabilities()
+    # Game.run's Python loop with the compiled recorders (a LiveGame.step per tick would
+    # build a frame dict each time: this is the same game, a few times faster)
+    g = live.game
+    st, ph = g.st, g.ph
+    while st.ints[I_TICK] < ph.n_ticks:
+        t = int(st.ints[I_TICK])
+        record_frame(st, ph, t, robots, ball, score, aux, g.aux)
+        for side, (f, i) in enumerate(g.mems):
+            if g.objs[side] is not None:
+                g._python_decide(side)
+            else:
+                decide_team(g._team_id(side), st, ph, side, f, i, g.aux, g.mates, g.opps)
+        record_commands(st, ph, t, commands)
+        physics_step(st, ph, g.spots)
+        g.n_goals = note_goal(st, g.goals, g.n_goals)
         if tables is not None:
-            tables[t] = fr["table"]
+            q = live.q
+            if not np.array_equal(q, q_prev):  # a decision updated the table this tick
+                q_prev[:] = q
+                p = live.probabilities()
+            tables[t] = p
     g = live.game
     rec = Recording.from_arrays(live.cfg, g.names, g.seed, robots, ball, score, aux,
                                 [(t, s) for t, s in live.goals()], g.players,
