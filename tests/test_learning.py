@@ -299,7 +299,7 @@ def test_k_zero_never_explores():
     assert QL.epsilon_at(0.0, 0.0, 10.0) == 0.0
     team = LearningTeam(LearnerConfig(exploration_k=0.0))
     for seed in range(3):
-        team.play("brian", seed=seed)
+        play_game(team, "brian", seed=seed)
         st = team.stats()
         assert st["decisions"] > 100
         assert st["explored"] == 0

@@ -395,6 +395,25 @@ def test_live_game_is_the_played_game():
     assert np.allclose(b.table.sum(axis=2), 1.0, atol=1e-5)
 
 
+def test_live_game_steps_are_the_recorded_game():
+    """`watch` steps LiveGame frame by frame; record_game fills arrays: the same game, the
+    same table at every tick."""
+    from antsoccer.config import MatchConfig, RulesConfig
+    from antsoccer.viewer.live import LiveGame, record_game
+
+    cfg = MatchConfig(rules=RulesConfig(length_s=4))
+    rec = record_game("braitenberg", "brian", 3, cfg)
+    live = LiveGame("braitenberg", "brian", 3, cfg)
+    t = 0
+    while (fr := live.step()) is not None:
+        assert np.array_equal(fr["robots"], rec.robots[t]) and np.array_equal(fr["aux"],
+                                                                               rec.aux[t])
+        assert np.array_equal(fr["commands"], rec.commands[t])
+        assert np.array_equal(fr["table"], rec.table[t]), t
+        t += 1
+    assert t == rec.n_ticks and live.goals() == rec.meta["goals"]
+
+
 # -- the commands' refusals --------------------------------------------------------------
 
 
@@ -424,3 +443,25 @@ def test_watch_refuses_a_table_nobody_takes(tmp_path, capsys):
     (tmp_path / "bad.json").write_text("{not json")
     one_line(capsys, ["watch", "braitenberg", "null", "--table", str(tmp_path / "bad.json")])
     assert "unknown team" in one_line(capsys, ["watch", "nobody", "null"])
+
+
+def test_live_game_waits_for_its_first_client():
+    """`watch` opened late still shows the kick-off: the clock starts with the first client."""
+    app = LiveApp(FakeGame, title="fake", speed=32.0, playing=True)
+    server = make_server(app)
+    serve_in_thread(server)
+    try:
+        time.sleep(0.5)  # at x32 an unwatched clock would have played ~300 ticks by now
+        st = app.state()
+        assert st["tick"] == 1 and st["waiting"] and not st["over"]  # frame 0 only
+        s = open_stream(server)
+        try:
+            read_events(s, 3)
+            deadline = time.monotonic() + 5
+            while app.state()["tick"] <= 1 and time.monotonic() < deadline:
+                time.sleep(0.02)
+            assert app.state()["tick"] > 1 and not app.state()["waiting"]
+        finally:
+            s.close()
+    finally:
+        shutdown(server)

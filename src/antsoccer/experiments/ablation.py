@@ -32,6 +32,7 @@ import numpy as np
 from antsoccer.config import MatchConfig, RulesConfig
 from antsoccer.experiments.curriculum import game_seed
 from antsoccer.learning.score import score_rate
+from antsoccer.training import play_game
 
 STAGES = (("empty", 300), ("null", 300), ("brian", 300), ("market", 300))
 #: evaluation game seeds: fixed before any result was seen, disjoint from training seeds
@@ -110,7 +111,7 @@ def _config(changes: dict):
 
 
 def _play(team, opponent: str, seed: int, match: MatchConfig):
-    r = team.play(opponent, seed=seed, config=match)
+    r = play_game(team, opponent, seed=seed, config=match)
     return int(r.west_goals), int(r.east_goals)
 
 
@@ -231,7 +232,7 @@ def warm_cache() -> None:
     short = MatchConfig(rules=RulesConfig(length_s=0.5))
     team = LearningTeam()
     for opponent, _ in STAGES:
-        team.play(opponent, seed=0, config=short)
+        play_game(team, opponent, seed=0, config=short)
 
 
 def _unit_path(out: Path, name: str, seed: int) -> Path:
