@@ -197,7 +197,7 @@ def test_watkins_q_lambda_learns_the_chain(lam):
             r, s2 = 0.0, s
         a2, _ = QL.choose(q, s2, 5, 0.5, rng, 0)
         QL.watkins_update(q, e, s, a, r, s2, a2, 0.05, gamma, lam, True, 5, _visits(q),
-                          False)
+                          False, 0.0)
         s, a = s2, a2
     assert q.reshape(n, 5) == pytest.approx(_chain_values(gamma, n), rel=0.08)
 
@@ -208,17 +208,17 @@ def test_traces_replacing_decay_and_cut_on_exploration():
     e = np.zeros(2 * 5)
     e[3] = 0.5  # an old trace on state 0, action 3
     # greedy next action: traces decay by gamma * lambda, e(s, a) replaced by 1
-    QL.watkins_update(q, e, 0, 1, 0.0, 1, 2, 0.1, 0.9, 0.8, True, 5, _visits(q), False)
+    QL.watkins_update(q, e, 0, 1, 0.0, 1, 2, 0.1, 0.9, 0.8, True, 5, _visits(q), False, 0.0)
     assert e[1] == pytest.approx(0.72)
     assert e[3] == 0.0  # replacing: the other actions of the state are cleared
     e[6] = 0.5
     # exploratory next action (not the greedy 2): every trace is cut
-    QL.watkins_update(q, e, 0, 1, 0.0, 1, 4, 0.1, 0.9, 0.8, True, 5, _visits(q), False)
+    QL.watkins_update(q, e, 0, 1, 0.0, 1, 4, 0.1, 0.9, 0.8, True, 5, _visits(q), False, 0.0)
     assert not e.any()
     # accumulating traces add up
     e2 = np.zeros(10)
     e2[1] = 0.5
-    QL.watkins_update(q, e2, 0, 1, 0.0, 1, 2, 0.1, 0.9, 0.8, False, 5, _visits(q), False)
+    QL.watkins_update(q, e2, 0, 1, 0.0, 1, 2, 0.1, 0.9, 0.8, False, 5, _visits(q), False, 0.0)
     assert e2[1] == pytest.approx(1.5 * 0.72)
 
 
@@ -227,7 +227,7 @@ def test_watkins_update_delta():
     q[5:] = [0.0, 2.0, 0.0, 0.0, 0.0]
     e = np.zeros(10)
     delta = QL.watkins_update(q, e, 0, 0, 1.0, 1, 1, 0.5, 0.9, 0.8, True, 5, _visits(q),
-                              False)
+                              False, 0.0)
     assert delta == pytest.approx(1.0 + 0.9 * 2.0)
     assert q[0] == pytest.approx(0.5 * 2.8)
 
@@ -475,15 +475,15 @@ def test_counted_step_size_is_a_sample_average_then_alpha():
     vis = np.zeros(10)
     rewards = [1.0, 3.0, -1.0, 5.0]
     for r in rewards:  # gamma 0: the target is the reward; s2 = 1 (another state)
-        QL.watkins_update(q, e, 0, 0, r, 1, 0, 0.1, 0.0, 0.0, True, 5, vis, True)
+        QL.watkins_update(q, e, 0, 0, r, 1, 0, 0.1, 0.0, 0.0, True, 5, vis, True, 0.0)
     assert vis[0] == 4
     assert q[0] == pytest.approx(np.mean(rewards))
     for _ in range(20):
-        QL.watkins_update(q, e, 0, 0, 0.0, 1, 0, 0.1, 0.0, 0.0, True, 5, vis, True)
+        QL.watkins_update(q, e, 0, 0, 0.0, 1, 0, 0.1, 0.0, 0.0, True, 5, vis, True, 0.0)
     before = q[0]
-    QL.watkins_update(q, e, 0, 0, 1.0, 1, 0, 0.1, 0.0, 0.0, True, 5, vis, True)
+    QL.watkins_update(q, e, 0, 0, 1.0, 1, 0, 0.1, 0.0, 0.0, True, 5, vis, True, 0.0)
     assert q[0] == pytest.approx(before + 0.1 * (1.0 - before))  # 25 visits > 1/alpha
     q2 = np.zeros(10)
     QL.watkins_update(q2, np.zeros(10), 0, 0, 1.0, 1, 0, 0.1, 0.0, 0.0, True, 5,
-                      np.zeros(10), False)
+                      np.zeros(10), False, 0.0)
     assert q2[0] == pytest.approx(0.1)  # constant: alpha from the first update

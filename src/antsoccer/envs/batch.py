@@ -192,7 +192,8 @@ class GameBatch:
         learner_rule = c.decision == "learner"
         # the learner's parameters, its decision rule on this env's clock (ticks)
         self.prm = learner_params(
-            lc, interval=c.ticks_per_decision, on_kick=learner_rule,
+            lc, interval=c.ticks_per_decision,
+            on_kick=learner_rule and bool(lc.redecide_after_kick),
             on_change=learner_rule and bool(lc.redecide_on_state_change))
         self.ep = K.EnvParams(
             side=self.side, opponent=int(self.opponent.team_id), raw=c.control == "raw",

@@ -73,15 +73,21 @@ class TabularAgent:
         while True:
             info = infos[agents[0]]
             js = info["goal"]
-            if js != 0:  # a goal: delayed reward on every history, traces and histories reset
-                if learning and c.delayed_reward_mode == "once":
+            if js != 0:  # a goal: delayed reward, traces and histories reset (as the team)
+                mode = c.delayed_reward_mode
+                if learning and mode in ("once", "target"):
                     apply_delayed_once(self.q, hist, hs, head, count, nf, float(js),
-                                       c.delayed_reward, c.alpha, False)
+                                       c.delayed_reward, c.alpha, mode == "target")
                 for i in range(nf):
                     if learning:
-                        if c.delayed_reward_mode != "once":
+                        if mode == "per_robot":
                             apply_delayed(self.q, hist[i], hs, head[i], count[i], float(js),
-                                          c.delayed_reward, c.alpha, False)
+                                          c.delayed_reward, c.alpha)
+                        elif mode == "terminal" and pending[i]:
+                            QL.watkins_terminal(self.q, traces[i], s_prev[i], a_prev[i],
+                                                js * c.delayed_reward, c.alpha,
+                                                c.replacing_traces, N_ACT, self.visits,
+                                                c.step_size == "counted", c.action_gap)
                         traces[i] = 0.0
                     count[i] = 0
                     head[i] = 0
@@ -98,7 +104,7 @@ class TabularAgent:
                         QL.watkins_update(self.q, traces[i], s_prev[i], a_prev[i],
                                           rewards[a], s, a2, c.alpha, c.gamma, c.lam,
                                           c.replacing_traces, N_ACT, self.visits,
-                                          c.step_size == "counted")
+                                          c.step_size == "counted", c.action_gap)
                     head[i], count[i] = history_push(hist[i], hs, head[i], count[i],
                                                      s * N_ACT + a2)
                 pending[i] = True

@@ -107,11 +107,13 @@ def game_seed(combo: str, seed: int, index: int) -> int:
 
 @dataclass
 class Checkpoint:
-    """All the learner carries between games: its Q table and how many games it played."""
+    """All the learner carries between games: its Q table, the table's visit counts (the
+    count-based step size reads them) and how many games it played."""
 
     index: int  #: games of the unit done
     games_played: int
     q: np.ndarray  #: float64[n_states, 5]
+    visits: np.ndarray | None = None  #: float64[n_states, 5]; None: not carried
 
 
 @dataclass
@@ -159,6 +161,8 @@ def play_chunk(combo: str, seed: int, spec_dict: dict, ckpt: Checkpoint | None,
     start = 0
     if ckpt is not None:
         team.set_table(ckpt.q)
+        if ckpt.visits is not None:
+            team.visits[:] = ckpt.visits
         team.games_played = ckpt.games_played
         start = ckpt.index
     elif spec.start_from:
@@ -199,7 +203,8 @@ def play_chunk(combo: str, seed: int, spec_dict: dict, ckpt: Checkpoint | None,
         if g == n_stage - 1:
             extras.stage_tables.append((stage, team.games_played, team.table.copy()))
     done = start + len(rows)
-    return rows, Checkpoint(done, team.games_played, team.table.copy()), extras
+    return rows, Checkpoint(done, team.games_played, team.table.copy(),
+                            team.visits.copy()), extras
 
 
 def _recorded_game(team, opponent: str, gseed: int, side: str, match: MatchConfig):

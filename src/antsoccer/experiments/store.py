@@ -12,8 +12,9 @@ Tables (plain SQLite; read them with ``sqlite3`` or ``pandas.read_sql``):
   score_rate, own_goal_ticks, opp_goal_ticks, action_counts, decisions, explored, wall_s)``:
   one row per game; goal ticks and action counts are JSON lists.
 - ``checkpoints(combo, seed, next_index, games_played, q)``: the learner after the last
-  stored game (q: float64 bytes, little endian), written in the same transaction as the
-  games, so a killed run resumes exactly where its rows end.
+  stored game (q: float64 bytes, little endian, n_states rows of the 5 Q values and then
+  the 5 visit counts), written in the same transaction as the games, so a killed run
+  resumes exactly where its rows end.
 - ``formations(combo, seed, stage, game, n_ticks, n_players, data)``: each field player's
   (action, dx, dy) relative to the ball per tick (float32 bytes), for the formation study.
 - ``stage_tables(combo, seed, stage, games_played, n_states, q)``: the learner's table at
@@ -36,6 +37,7 @@ import numpy as np
 
 from antsoccer import __version__
 from antsoccer.errors import AntsoccerError, FileFormatError
+from antsoccer.learning.qlambda import N_ACTIONS
 
 FORMAT = "antsoccer-results"
 VERSION = 1
@@ -192,6 +194,9 @@ class ResultsStore:
         if row is None:
             return None
         q = np.frombuffer(row[3], dtype="<f8").reshape(row[2], -1).copy()
+        if q.shape[1] == 2 * N_ACTIONS:  # Q values, then visit counts
+            return Checkpoint(int(row[0]), int(row[1]), q[:, :N_ACTIONS].copy(),
+                              q[:, N_ACTIONS:].copy())
         return Checkpoint(int(row[0]), int(row[1]), q)
 
     def add_games(self, rows: list[dict], ckpt, formations=()) -> None:
@@ -213,7 +218,8 @@ class ResultsStore:
             for key in ("own_goal_ticks", "opp_goal_ticks", "action_counts"):
                 r[key] = json.dumps(r[key])
             values.append(tuple(r[c] for c in GAME_COLUMNS))
-        q = np.ascontiguousarray(ckpt.q, dtype="<f8")
+        q = ckpt.q if ckpt.visits is None else np.hstack([ckpt.q, ckpt.visits])
+        q = np.ascontiguousarray(q, dtype="<f8")
         self.db.execute("BEGIN")
         self.db.executemany(f"INSERT INTO games VALUES ({', '.join('?' * len(GAME_COLUMNS))})",
                             values)

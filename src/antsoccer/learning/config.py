@@ -1,7 +1,12 @@
 """The learning team's parameters: one frozen, validated dataclass, every value named.
 
-Defaults follow ``shared/spec/learning-team.md``: the paper's values where it gives them
-(K in (0.5, 1), GD = 3 x 3, HS = 10), the spec's **[default]** where the paper is silent.
+Defaults are the paper's values where it gives them (K in (0.5, 1), GD = 3 x 3, HS = 10)
+and otherwise the spec's proposals (``shared/spec/learning-team.md``), except where the
+learning study (``docs/learning.md``, ``python -m antsoccer.experiments.ablation``)
+measured that the team does not learn with them: the decision rule, the immediate
+reward, how a goal's delayed reward reaches the shared table, the step size, alpha and
+the exploration schedule.  ``--param preset=paper`` (:data:`PRESETS`) restores the
+paper's system as written.
 The paper's short names are accepted as aliases wherever a config is read from text
 (``--param K=0.7``, JSON files): ``K``, ``GD`` (``3x3`` or ``3``), ``HS``, ``I``, ``D``,
 ``lambda``.  Units: metres, seconds, degrees where the name says so.
@@ -37,30 +42,36 @@ class LearnerConfig:
     """Everything the Braitenberg learning team can be told (see the module docstring)."""
 
     # -- learning (paper section III, spec 4) --
-    exploration_k: float = 0.7  #: K: exploration rate epsilon(t) = K ** (t / exploration_tau_s)
-    exploration_tau_s: float = 10.0  #: s of game time per factor K (restarts each game)
+    exploration_k: float = 0.6  #: K: exploration rate epsilon(t) = K ** (t / exploration_tau_s)
+    exploration_tau_s: float = 3.0  #: s of game time per factor K (restarts each game;
+    #: the spec proposes 10)
     grid_rows: int = 3  #: GD rows (across the field, y)
     grid_cols: int = 3  #: GD columns (along the field, x; column 0 at the own goal)
     history_size: int = 10  #: HS: (state, action) entries rewarded by a goal
     immediate_reward: float = 1.0  #: I: magnitude of the immediate reward / punishment
     delayed_reward: float = 10.0  #: D: a goal adds alpha * (+-D / k) to the k-th latest entry
-    alpha: float = 0.05  #: learning rate (spec proposes 0.1; 0.05 measured more stable)
-    step_size: str = "constant"  #: constant (alpha) or counted (max(alpha, 1/visits) per
+    alpha: float = 0.01  #: learning rate (the spec proposes 0.1: four robots update one
+    #: shared table, and the signal is small against the noise)
+    step_size: str = "counted"  #: constant (alpha) or counted (max(alpha, 1/visits) per
     #: entry: a sample average for an entry's first 1/alpha updates)
+    action_gap: float = 0.0  #: kappa of advantage learning (0: Watkins's Q(lambda) as is)
     gamma: float = 0.9  #: discount per decision
     lam: float = 0.8  #: lambda of the eligibility traces
     replacing_traces: bool = True  #: replacing (True) or accumulating (False) traces
     prob_eps: float = 0.01  #: eps of the normalisation p = (Q - min Q + eps) / sum(...)
     decision_interval_s: float = 1.0  #: re-decide at least this often (s of game time)
-    redecide_on_state_change: bool = True  #: also re-decide whenever the state changes
+    redecide_on_state_change: bool = False  #: also re-decide whenever the state changes
+    #: (the spec's rule: ~1,500 decisions a game, each too short to tell actions apart)
+    redecide_after_kick: bool = True  #: also re-decide the tick after the robot kicked
+    #: (False: a kicking action runs on, so its reward sees where the kicked ball went)
     progress_threshold: float = 0.05  #: m the ball must gain (lose) towards their goal
     touch_margin: float = 0.01  #: m beyond contact (robot radius) that counts as a touch
-    immediate_reward_mode: str = "own_touch"  #: what the immediate reward measures:
+    immediate_reward_mode: str = "progress"  #: what the immediate reward measures:
     #: own_touch (only actions in which the robot itself touched the ball), team_touch (the
     #: team's ball events), progress (+I/0/-I by ball progress, no touch terms),
     #: progress_linear (I per metre of ball progress), own_progress (progress, only for
     #: actions in which the robot itself touched the ball)
-    delayed_reward_mode: str = "per_robot"  #: per_robot (each robot's history, so a shared
+    delayed_reward_mode: str = "target"  #: per_robot (each robot's history, so a shared
     #: entry can get D/k once per robot), once (each table entry once per goal), target
     #: (once, as a step alpha/k towards +-D: bounded) or terminal (the goal is the TD
     #: reward of each robot's last action, no bootstrap; traces carry it back)
@@ -276,6 +287,7 @@ def validate(cfg: LearnerConfig) -> None:
     need(cfg.delayed_reward >= 0,
          f"D (delayed_reward) must be >= 0, got {cfg.delayed_reward}")
     need(0.0 < cfg.alpha <= 1.0, f"alpha must be in (0, 1], got {cfg.alpha}")
+    need(0.0 <= cfg.action_gap < 1.0, f"action_gap must be in [0, 1), got {cfg.action_gap}")
     need(0.0 <= cfg.gamma <= 1.0, f"gamma must be in [0, 1], got {cfg.gamma}")
     need(0.0 <= cfg.lam <= 1.0, f"lambda (lam) must be in [0, 1], got {cfg.lam}")
     need(cfg.prob_eps > 0, f"prob_eps must be > 0, got {cfg.prob_eps}")

@@ -123,17 +123,24 @@ def choose(q, s, n_actions, eps, rng, slot):
 
 @njit(cache=True)
 def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_actions,
-                   visits, counted):
+                   visits, counted, gap):
     """One Watkins Q(lambda) step (see the module docstring). Returns delta.
 
     visits float64[like q]: how often each entry was updated as the current (s, a); it is
     incremented here.  With ``counted``, entry i moves by ``max(alpha, 1 / visits[i])``
     instead of alpha: a sample average until 1/alpha visits, so a rarely tried action's
-    value is not held at its initial value (the lock-in of a constant small alpha)."""
+    value is not held at its initial value (the lock-in of a constant small alpha).
+
+    ``gap`` (kappa, 0 for Watkins's rule) is advantage learning's action-gap term (Baird
+    1999; Bellemare et al. 2016): delta -= kappa * (max_b Q(s, b) - Q(s, a)), which
+    widens the gap between the best action and the others so that greedy choice is not
+    decided by noise where one short action changes little."""
     best = max_q(q, s2, n_actions)
     # a* = a2 when a2 ties for the best, so Q(s2, a*) = best either way
     greedy_next = q[s2 * n_actions + a2] == best
     delta = r + gamma * best - q[s * n_actions + a]
+    if gap != 0.0:
+        delta -= gap * (max_q(q, s, n_actions) - q[s * n_actions + a])
     if replacing:
         base = s * n_actions
         for b in range(n_actions):

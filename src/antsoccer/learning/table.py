@@ -13,8 +13,13 @@ A file holds::
       "config": {...LearnerConfig...},                  # the config that produced it
       "games_played": 300,
       "q": [[...], ...],                                # n_states x n_actions
+      "visits": [[...], ...],                           # updates per entry (optional)
       "probabilities": [[...], ...]                     # the normalised q, for readers
     }
+
+``visits`` (how often each entry was updated; the count-based step size reads them) may
+be absent, as in files written before it existed: such a table is taken as fully visited
+(:data:`UNKNOWN_VISITS`), so that its values move by alpha, not as fresh averages.
 
 Files are written atomically (a temporary file in the same folder, then ``os.replace``).
 Loading refuses, with :class:`~antsoccer.errors.FileFormatError` saying what differs, a
@@ -41,6 +46,7 @@ from antsoccer.learning.state import CLOSEST_NAMES, DOMINANCE_NAMES, state_names
 FORMAT = "antsoccer-experience-table"
 VERSION = 1
 ACTIONS = ("attack", "support", "defend", "pass_closest", "pass_forward")
+UNKNOWN_VISITS = 1e9  #: the visit count of every entry of a table file without "visits"
 STATE_VARIABLES = ("ballCell", "closest", "dominance")
 assert len(ACTIONS) == N_ACTIONS
 
@@ -52,12 +58,14 @@ class ExperienceTable:
     config: LearnerConfig
     q: np.ndarray
     games_played: int = 0
+    visits: np.ndarray | None = None  #: float64[n_states, 5] updates per entry; None: unknown
 
     @classmethod
     def uniform(cls, config: LearnerConfig | None = None) -> ExperienceTable:
         """The initial table: all Q equal (``initial_q``), so every probability is 0.2."""
         config = config or LearnerConfig()
-        return cls(config, np.full((config.n_states, N_ACTIONS), config.initial_q), 0)
+        shape = (config.n_states, N_ACTIONS)
+        return cls(config, np.full(shape, config.initial_q), 0, np.zeros(shape))
 
     @property
     def probabilities(self) -> np.ndarray:
@@ -78,6 +86,8 @@ class ExperienceTable:
             "config": cfg.to_dict(),
             "games_played": int(self.games_played),
             "q": np.asarray(self.q, dtype=np.float64).tolist(),
+            **({} if self.visits is None else
+               {"visits": np.asarray(self.visits, dtype=np.float64).tolist()}),
             "probabilities": self.probabilities.tolist(),
         }
 
@@ -162,7 +172,17 @@ class ExperienceTable:
         games = data["games_played"]
         if isinstance(games, bool) or not isinstance(games, int) or games < 0:
             raise FileFormatError(f"{where}: games_played must be a count, got {games!r}")
-        table = cls(config, q, games)
+        visits = None
+        if "visits" in data:
+            try:
+                visits = np.array(data["visits"], dtype=np.float64)
+            except (TypeError, ValueError):
+                raise FileFormatError(f"{where}: visits is not a table of numbers") from None
+            if list(visits.shape) != expected_shape or not np.all(np.isfinite(visits)) \
+                    or np.any(visits < 0):
+                raise FileFormatError(f"{where}: visits must be {expected_shape} finite counts "
+                                      ">= 0")
+        table = cls(config, q, games, visits)
         if expect is not None:
             table.check_compatible(expect, where)
         return table

@@ -60,7 +60,7 @@ from antsoccer.errors import ConfigError
 from antsoccer.learning import qlambda as QL
 from antsoccer.learning.config import LearnerConfig
 from antsoccer.learning.rewards import apply_delayed, apply_delayed_once, history_push
-from antsoccer.learning.table import ExperienceTable
+from antsoccer.learning.table import UNKNOWN_VISITS, ExperienceTable
 from antsoccer.sim.sensing import team_range, time_ms
 from antsoccer.sim.state import I_TICK
 from antsoccer.teams import learner_tick as LT
@@ -210,7 +210,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
                                       ri[i, LT.RI_STATE], act, r, s_now, a2,
                                       fmem[LT.L_ALPHA], fmem[LT.L_GAMMA],
                                       fmem[LT.L_LAMBDA], fmem[LT.L_REPLACING] != 0.0, N_ACT,
-                                      visits, counted)
+                                      visits, counted, fmem[LT.L_GAP])
                     imem[IM_UPDATES] += 1
             if learning:
                 head, count = history_push(imem[oh + i * hs:oh + (i + 1) * hs], hs,
@@ -307,7 +307,8 @@ class LearningTeam:
         return QL.probabilities(self.table, self.config.prob_eps)
 
     def experience_table(self) -> ExperienceTable:
-        return ExperienceTable(self.config, self.table.copy(), self.games_played)
+        return ExperienceTable(self.config, self.table.copy(), self.games_played,
+                               self.visits.copy())
 
     def set_table(self, table) -> None:
         if isinstance(table, (str, bytes)) or hasattr(table, "__fspath__"):
@@ -316,6 +317,7 @@ class LearningTeam:
             table.check_compatible(self.config)
             self.games_played = table.games_played
             q = table.q
+            self.visits[:] = UNKNOWN_VISITS if table.visits is None else table.visits
         else:
             q = np.asarray(table, dtype=np.float64)
         if q.shape != (self.config.n_states, N_ACT):

@@ -61,8 +61,8 @@ from antsoccer.sim.state import C_KICK, I_TICK
 # -- the learner's parameter slots (after the behaviour block) ---------------------------
 (L_K, L_TAU, L_ALPHA, L_GAMMA, L_LAMBDA, L_REPLACING, L_PROB_EPS, L_INTERVAL, L_PROGRESS,
  L_TOUCH_MARGIN, L_I, L_D, L_REWARD_MODE, L_ON_CHANGE, L_ON_KICK, L_DELAYED_MODE,
- L_COUNTED) = range(A.N_PARAMS, A.N_PARAMS + 17)
-LP = A.N_PARAMS + 17
+ L_COUNTED, L_GAP) = range(A.N_PARAMS, A.N_PARAMS + 18)
+LP = A.N_PARAMS + 18
 
 # -- per field player: ints (slots RI_*) and floats (slots RF_*) --------------------------
 # current action (-1: none yet) and the state it started in; a finished action is owed its
@@ -88,13 +88,13 @@ TI = 3
 BALL_JUMP = 0.1  # m in one tick: only a reset moves the ball this far (max 0.025 m/tick)
 
 
-def learner_params(cfg, interval: float | None = None, on_kick: bool = True,
+def learner_params(cfg, interval: float | None = None, on_kick: bool | None = None,
                    on_change: bool | None = None) -> np.ndarray:
     """float64[LP]: the behaviour and learning parameters of a LearnerConfig.
 
     ``interval`` (the caller's clock unit) defaults to the config's decision interval in
     ms (the team's clock); ``on_kick`` / ``on_change``: decide again when the robot's kick
-    is done / its state changes (``on_change`` defaults to the config's)."""
+    is done / its state changes (each defaults to the config's)."""
     p = np.zeros(LP)
     p[: A.N_PARAMS] = A.params_from(cfg)
     p[L_K] = cfg.exploration_k
@@ -112,9 +112,11 @@ def learner_params(cfg, interval: float | None = None, on_kick: bool = True,
     p[L_REWARD_MODE] = float(REWARD_MODES.index(cfg.immediate_reward_mode))
     p[L_DELAYED_MODE] = float(DELAYED_MODES.index(cfg.delayed_reward_mode))
     p[L_COUNTED] = 1.0 if cfg.step_size == "counted" else 0.0
+    p[L_GAP] = cfg.action_gap
     change = cfg.redecide_on_state_change if on_change is None else on_change
     p[L_ON_CHANGE] = 1.0 if change else 0.0
-    p[L_ON_KICK] = 1.0 if on_kick else 0.0
+    kick = cfg.redecide_after_kick if on_kick is None else on_kick
+    p[L_ON_KICK] = 1.0 if kick else 0.0
     return p
 
 

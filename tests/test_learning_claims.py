@@ -1,0 +1,94 @@
+"""The learner's reward and update rules do what docs/learning.md says (seeded, statistical)."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from antsoccer.errors import FileFormatError
+from antsoccer.learning import rewards as RW
+from antsoccer.learning.config import LearnerConfig
+from antsoccer.learning.table import UNKNOWN_VISITS, ExperienceTable
+from antsoccer.teams.braitenberg import LearningTeam
+from antsoccer.training import play_game
+
+ATTACK, SUPPORT = 0, 1
+
+
+def _reward_per_decision(action: int, seeds) -> float:
+    team = LearningTeam(LearnerConfig(forced_action=action))
+    total = n = 0.0
+    for s in seeds:
+        play_game(team, "brian", seed=s)
+        st = team.stats()
+        total += st["mean_immediate_reward"] * st["decisions"]
+        n += st["decisions"]
+    return total / n
+
+
+def test_immediate_reward_ranks_attack_above_support():
+    """Against BrianTeam, "everyone attacks" wins (+4.6 score-rate over 50 games) and
+    "everyone supports" loses (-3.9): the default immediate reward must rank them so, per
+    decision, over seeded games (the first implementation's own-touch reward did not)."""
+    seeds = range(700, 706)
+    attack = _reward_per_decision(ATTACK, seeds)
+    support = _reward_per_decision(SUPPORT, seeds)
+    assert attack > support + 0.05, (attack, support)
+
+
+def test_delayed_reward_target_is_bounded():
+    """Mode "target": however many goals follow the same entries, their values stay within
+    +-D (mode "once" adds alpha * D / k each time, without bound)."""
+    hs = 3
+    hists = np.array([[4, 7, 9]], np.int64)
+    heads = np.array([0], np.int64)
+    counts = np.array([3], np.int64)
+    bounded, unbounded = np.zeros(12), np.zeros(12)
+    for _ in range(5000):
+        RW.apply_delayed_once(bounded, hists, hs, heads, counts, 1, 1.0, 10.0, 0.05, True)
+        RW.apply_delayed_once(unbounded, hists, hs, heads, counts, 1, 1.0, 10.0, 0.05, False)
+    assert bounded.max() <= 10.0 + 1e-9
+    assert bounded[9] == pytest.approx(10.0)  # the latest entry (k = 1) converges to D
+    assert unbounded.max() > 100.0
+
+
+def test_visit_counts_travel_with_the_table(tmp_path):
+    team = LearningTeam(LearnerConfig(step_size="counted"))
+    for s in range(2):
+        play_game(team, "empty", seed=s)
+    assert team.visits.sum() > 0
+    path = team.save(tmp_path / "t.json")
+    back = LearningTeam(team.config, path)
+    np.testing.assert_array_equal(back.visits, team.visits)
+    np.testing.assert_array_equal(back.table, team.table)
+    # a file without visit counts (older files) is taken as fully visited
+    data = json.loads(path.read_text())
+    del data["visits"]
+    path.write_text(json.dumps(data))
+    assert (LearningTeam(team.config, path).visits == UNKNOWN_VISITS).all()
+    # negative or misshapen counts are refused
+    data["visits"] = [[-1.0] * 5] * len(data["q"])
+    path.write_text(json.dumps(data))
+    with pytest.raises(FileFormatError, match="visits"):
+        ExperienceTable.load(path)
+
+
+def test_a_new_table_has_no_visits_and_the_initial_value():
+    cfg = LearnerConfig(initial_q=2.5)
+    team = LearningTeam(cfg)
+    assert (team.table == 2.5).all() and not team.visits.any()
+    t = ExperienceTable.uniform(cfg)
+    assert (t.q == 2.5).all() and not t.visits.any()
+    np.testing.assert_allclose(t.probabilities, 0.2)
+
+
+def test_paper_preset_is_one_param_away():
+    cfg = LearnerConfig().with_params(["preset=paper", "K=0.9"])
+    assert cfg.exploration_k == 0.9
+    assert cfg.immediate_reward_mode == "team_touch"
+    assert cfg.redecide_on_state_change and cfg.alpha == 0.1
+    assert cfg.delayed_reward_mode == "per_robot" and cfg.step_size == "constant"
+    with pytest.raises(Exception, match="unknown preset"):
+        LearnerConfig().with_params(["preset=nope"])
