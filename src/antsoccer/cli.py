@@ -1,8 +1,10 @@
 """The ``antsoccer`` command line: one sub-command per module in :mod:`antsoccer.commands`.
 
 Each command module defines ``NAME``, ``HELP``, ``add_arguments(parser)`` and
-``run(args) -> int``.  User errors (:class:`~antsoccer.errors.AntsoccerError`) print one
-line on stderr and exit with code 2; nothing prints a traceback for bad input.
+``run(args) -> int``.  User errors (:class:`~antsoccer.errors.AntsoccerError`) and the
+system's refusals (OSError: a full disk, a permission) print one line on stderr and exit
+with code 2; Ctrl-C prints one line and exits with 130; nothing prints a traceback for
+bad input.
 """
 
 from __future__ import annotations
@@ -12,7 +14,21 @@ import importlib
 import sys
 
 from antsoccer import __version__
-from antsoccer.errors import AntsoccerError
+from antsoccer.errors import AntsoccerError, Interrupted
+
+DESCRIPTION = """\
+Soccer Without Intelligence (Mericli & Akin, 2008): the TeamBots SoccerBots world, bit
+for bit and compiled, and the paper's learning team.  Play and watch games, train the
+learning team, and reproduce the paper's experiment.
+
+First steps:
+  antsoccer play brian schema --games 3     three games between two classic teams
+  antsoccer watch brian market              a game live in the browser
+  antsoccer reproduce --quick               the paper's curriculum, Figure 5 and a report
+  antsoccer teams                           every team name the commands accept
+
+`antsoccer COMMAND --help` describes each command.  The first run of a pair of teams
+compiles its game loop (about a minute); later runs load it from the cache."""
 
 COMMANDS = (
     "play",
@@ -38,7 +54,8 @@ class _Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="antsoccer", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="antsoccer", description=DESCRIPTION,
+                     formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"antsoccer {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for module_name in COMMANDS:
@@ -58,14 +75,25 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args._run(args) or 0)
     except AntsoccerError as exc:
-        print(f"antsoccer {args.command}: error: {exc}", file=sys.stderr)
+        print(f"antsoccer {args.command}: error: {_one_line(exc)}", file=sys.stderr)
         return 2
+    except Interrupted as exc:
+        print(f"antsoccer {args.command}: {_one_line(exc)}", file=sys.stderr)
+        return 130
     except KeyboardInterrupt:
         print(f"antsoccer {args.command}: interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:  # output piped into `head` and the like
         sys.stderr.close()
         return 0
+    except OSError as exc:  # the system said no: a full disk, a permission, a bad path
+        where = f" ({exc.filename})" if exc.filename else ""
+        print(f"antsoccer {args.command}: error: {exc.strerror or exc}{where}", file=sys.stderr)
+        return 2
+
+
+def _one_line(exc: BaseException) -> str:
+    return " ".join(str(exc).split())
 
 
 if __name__ == "__main__":

@@ -18,3 +18,7 @@ class UnknownTeamError(AntsoccerError, KeyError):
 
 class FileFormatError(AntsoccerError, ValueError):
     """A file that is missing, truncated, corrupt or of another format or version."""
+
+
+class Interrupted(Exception):
+    """Ctrl-C, after saving what there was: its message is the one line shown; exit 130."""

@@ -149,11 +149,36 @@ def sized_config(cfg: MatchConfig, west, east) -> MatchConfig:
     return cfg.with_(**changes) if changes else cfg
 
 
+#: pairs of teams that played a game in this process (their code is compiled or loaded)
+_SEEN_PAIRS: set = set()
+
+
+def _first_run_notice(west: str, east: str):
+    """The first game of a pair compiles its game loop (numba; or loads it from the cache,
+    which is quick): say so on stderr if it takes more than a second."""
+    from contextlib import nullcontext
+
+    from antsoccer.notice import SlowNotice
+
+    if (west, east) in _SEEN_PAIRS:
+        return nullcontext()
+    return SlowNotice(f"compiling the game loop for {west} v {east} (first run only, "
+                      f"{COLD_COMPILE_HINT}; later runs load it from the cache)")
+
+
+#: what the first game of a pair costs with an empty numba cache (measured, README)
+COLD_COMPILE_HINT = "about a minute"
+
+
 class Game:
     """One game in progress: state, teams and the compiled kernels' arguments."""
 
     def __init__(self, west, east, seed: int, config: MatchConfig | None = None,
                  memories=None):
+        with _first_run_notice(team_label(west), team_label(east)):
+            self._setup(west, east, seed, config, memories)
+
+    def _setup(self, west, east, seed, config, memories) -> None:
         cfg = sized_config(config or MatchConfig(), west, east)
         self.cfg = cfg
         self.seed = int(seed)
@@ -212,6 +237,12 @@ class Game:
         self.st.commands[first : first + n, 2] = kick
 
     def run(self, record: bool = False) -> GameResult:
+        with _first_run_notice(*self.names):
+            result = self._run(record)
+        _SEEN_PAIRS.add(tuple(self.names))
+        return result
+
+    def _run(self, record: bool) -> GameResult:
         ph, st = self.ph, self.st
         n = ph.n_west + ph.n_east
         T = ph.n_ticks if record else 0

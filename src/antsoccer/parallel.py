@@ -24,12 +24,23 @@ def default_workers() -> int:
                else os.cpu_count() or 1)
 
 
-def play_many(jobs: Iterable[tuple], workers: int = 1) -> Iterator[dict]:
-    """Results in job order; with workers > 1 the games run in parallel processes."""
+def play_many(jobs: Iterable[tuple], workers: int = 1, setup=None,
+              setup_args: tuple = ()) -> Iterator[dict]:
+    """Results in job order; with workers > 1 the games run in parallel processes, which
+    call ``setup(*setup_args)`` first (e.g. to register a user's teams), end with this
+    process and ignore Ctrl-C (see :mod:`antsoccer.workers`)."""
+    from antsoccer.workers import pool_initializer, stop_pool
+
     jobs = list(jobs)
     if workers <= 1 or len(jobs) <= 1:
         for job in jobs:
             yield play_one(job)
         return
-    with ProcessPoolExecutor(max_workers=workers) as pool:
+    init, initargs = pool_initializer(setup, *setup_args)
+    pool = ProcessPoolExecutor(max_workers=workers, initializer=init, initargs=initargs)
+    try:
         yield from pool.map(play_one, jobs, chunksize=max(1, len(jobs) // (8 * workers)))
+    except BaseException:
+        stop_pool(pool)
+        raise
+    pool.shutdown()

@@ -50,9 +50,8 @@ so an interrupted run never leaves a half-written file that reads as valid.
 
 from __future__ import annotations
 
+import contextlib
 import json
-import os
-import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -155,22 +154,16 @@ class Recording:
         return rec
 
     def save(self, path: str | Path) -> Path:
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
+        from antsoccer.fileio import atomic_write
+
         meta = np.frombuffer(json.dumps(self.meta).encode(), dtype=np.uint8)
-        fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-        try:
-            with os.fdopen(fd, "wb") as fh:
-                optional = {k: getattr(self, k) for k in OPTIONAL_ARRAYS
-                            if getattr(self, k) is not None}
-                np.savez_compressed(fh, meta=meta, robots=self.robots, ball=self.ball,
-                                    score=self.score, aux=self.aux, **optional)
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
-        return path
+        optional = {k: getattr(self, k) for k in OPTIONAL_ARRAYS if getattr(self, k) is not None}
+
+        def write(fh):
+            np.savez_compressed(fh, meta=meta, robots=self.robots, ball=self.ball,
+                                score=self.score, aux=self.aux, **optional)
+
+        return atomic_write(path, write)
 
     @classmethod
     def load(cls, path: str | Path) -> Recording:
@@ -179,24 +172,18 @@ class Recording:
             raise FileFormatError(f"cannot read recording {str(path)!r}: no such file")
         try:
             with np.load(path, allow_pickle=False) as z:
-                arrays = {k: z[k] for k in z.files}
+                arrays = _read_bounded(path, z)
+        except FileFormatError:
+            raise
         except Exception as exc:  # zip, zlib, npy header, pickle refusal: all "unreadable"
             raise FileFormatError(
                 f"{str(path)!r} is not an antsoccer recording (unreadable: "
                 f"{type(exc).__name__}: {exc})".replace("\n", " ")) from None
-        missing = {"meta", "robots", "ball", "score", "aux"} - set(arrays)
+        meta = _parse_meta(path, arrays)
+        missing = {"robots", "ball", "score", "aux"} - set(arrays)
         if missing:
             raise FileFormatError(f"{str(path)!r} is not an antsoccer recording "
                                   f"(missing {', '.join(sorted(missing))})")
-        try:
-            meta = json.loads(arrays["meta"].tobytes().decode())
-        except (UnicodeDecodeError, json.JSONDecodeError) as exc:
-            raise FileFormatError(f"{str(path)!r}: corrupt recording metadata ({exc})") from None
-        if not isinstance(meta, dict) or meta.get("format") != FORMAT:
-            raise FileFormatError(f"{str(path)!r} is not an antsoccer recording")
-        if meta.get("version") != VERSION:
-            raise FileFormatError(f"{str(path)!r}: recording format version "
-                                  f"{meta.get('version')!r}, this antsoccer reads {VERSION}")
         rec = cls(meta, arrays["robots"], arrays["ball"], arrays["score"], arrays["aux"])
         T = rec.robots.shape[0] if rec.robots.ndim == 3 else -1
         n = int(meta.get("config", {}).get("west_size", 0)) + int(
@@ -205,10 +192,12 @@ class Recording:
                 or rec.score.shape != (T, 2) or rec.aux.shape != (T, n, 2) or T < 1):
             raise FileFormatError(f"{str(path)!r}: recording arrays have inconsistent shapes")
         _check_meta(path, meta)
+        _check_finite(path, rec.robots, rec.ball)
         if "commands" in arrays:
             if arrays["commands"].shape != (T, n, 2):
                 raise FileFormatError(f"{str(path)!r}: optional array 'commands' has shape "
                                       f"{list(arrays['commands'].shape)}, expected {[T, n, 2]}")
+            _check_finite(path, arrays["commands"])
             rec.commands = arrays["commands"]
         if "table" in arrays:
             tb = arrays["table"]
@@ -218,8 +207,94 @@ class Recording:
             if meta.get("table_side") not in (0, 1):
                 raise FileFormatError(f"{str(path)!r}: 'table' present without a valid "
                                       "meta 'table_side' (0 or 1)")
+            _check_finite(path, tb)
             rec.table = tb
         return rec
+
+
+#: bytes of the meta member (UTF-8 JSON of a few kB)
+MAX_META_BYTES = 1 << 20
+#: ticks of the longest game a recording may hold (3600 s at the default 0.05 s)
+MAX_TICKS = 72_002
+#: states of a table channel without a grid in meta (a 12 x 12 grid)
+MAX_TABLE_STATES = 9 * 12 * 12
+#: the arrays a reader reads; other members are never decompressed
+KNOWN_ARRAYS = ("meta", "robots", "ball", "score", "aux", *OPTIONAL_ARRAYS)
+
+
+def _npy_header(z, name: str):
+    """(shape, dtype) from a member's .npy header, reading only the header."""
+    with z.zip.open(name + ".npy") as fh:
+        version = np.lib.format.read_magic(fh)
+        read = (np.lib.format.read_array_header_1_0 if version == (1, 0)
+                else np.lib.format.read_array_header_2_0)
+        shape, _, dtype = read(fh)
+    return tuple(int(d) for d in shape), np.dtype(dtype)
+
+
+def _read_bounded(path, z) -> dict:
+    """The known arrays of an open NpzFile, each one's shape (from its .npy header) checked
+    against what a game of the recording's own length and size can hold *before* it is
+    decompressed: a small zip can inflate to gigabytes."""
+    names = {n[:-4] for n in z.zip.namelist() if n.endswith(".npy")}
+    where = repr(str(path))
+    if "meta" not in names:
+        return {}  # load() says what is missing
+    info = z.zip.getinfo("meta.npy")
+    if info.file_size > MAX_META_BYTES:
+        raise FileFormatError(f"{where}: its meta member is {info.file_size:,} bytes, more "
+                              f"than the {MAX_META_BYTES:,} a recording needs; not read")
+    arrays = {"meta": z["meta"]}
+    meta = _parse_meta(path, arrays)
+    cfg = meta["config"]  # checked by _parse_meta
+    ticks = int(round(float(cfg["rules"]["length_s"]) / float(cfg["rules"]["dt"]))) + 1
+    n = int(cfg["west_size"]) + int(cfg["east_size"])
+    if not 0 < ticks <= MAX_TICKS or not 0 <= n <= 22:
+        raise FileFormatError(f"{where}: a game of {ticks:,} ticks and {n} robots; "
+                              f"recordings hold at most {MAX_TICKS:,} ticks and 22 robots")
+    states = MAX_TABLE_STATES
+    with contextlib.suppress(Exception):
+        side = meta.get("table_side")
+        grid = meta["team_info"][side]["grid"]
+        states = max(states, 9 * int(grid[0]) * int(grid[1]))
+    limits = {"robots": (ticks, n, 3), "ball": (ticks, 2), "score": (ticks, 2),
+              "aux": (ticks, n, 2), "commands": (ticks, n, 2), "table": (ticks, states, 5)}
+    for name in KNOWN_ARRAYS[1:]:
+        if name not in names:
+            continue
+        shape, dtype = _npy_header(z, name)
+        most = limits[name]
+        if (len(shape) != len(most) or any(d > m for d, m in zip(shape, most))
+                or dtype.itemsize > 8):
+            raise FileFormatError(
+                f"{where}: array {name!r} has shape {list(shape)} of {dtype}, beyond what a "
+                f"game of {ticks:,} ticks and {n} robots holds (at most {list(most)}); not read")
+        arrays[name] = z[name]
+    return arrays
+
+
+def _parse_meta(path, arrays: dict) -> dict:
+    """The recording's meta, checked (format, version, the keys readers rely on)."""
+    if "meta" not in arrays:
+        raise FileFormatError(f"{str(path)!r} is not an antsoccer recording (missing meta)")
+    try:
+        meta = json.loads(arrays["meta"].tobytes().decode())
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise FileFormatError(f"{str(path)!r}: corrupt recording metadata ({exc})") from None
+    if not isinstance(meta, dict) or meta.get("format") != FORMAT:
+        raise FileFormatError(f"{str(path)!r} is not an antsoccer recording")
+    if meta.get("version") != VERSION:
+        raise FileFormatError(f"{str(path)!r}: recording format version "
+                              f"{meta.get('version')!r}, this antsoccer reads {VERSION}")
+    _check_meta(path, meta)
+    return meta
+
+
+def _check_finite(path, *arrays) -> None:
+    for a in arrays:
+        if a.dtype.kind == "f" and not np.all(np.isfinite(a)):
+            raise FileFormatError(f"{str(path)!r}: the recording holds non-finite values "
+                                  "(NaN or infinity); it cannot be drawn")
 
 
 def _check_meta(path, meta: dict) -> None:
@@ -232,6 +307,9 @@ def _check_meta(path, meta: dict) -> None:
         float(cfg["robot"]["radius"])
         if not float(cfg["rules"]["dt"]) > 0:
             raise ValueError("dt")
+        if not float(cfg["rules"]["length_s"]) > 0:
+            raise ValueError("length_s")
+        int(cfg["west_size"]), int(cfg["east_size"])
         teams = meta["teams"]
         if not (isinstance(teams, list) and len(teams) == 2):
             raise ValueError("teams")

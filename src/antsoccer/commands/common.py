@@ -6,6 +6,7 @@ import argparse
 import json
 import sys
 
+from antsoccer import limits
 from antsoccer.config import MAX_TEAM_SIZE, MatchConfig, RulesConfig
 from antsoccer.errors import ConfigError
 
@@ -43,8 +44,10 @@ def team_size(text: str) -> int:
 
 def add_match_arguments(p: argparse.ArgumentParser, default_length: float = 120.0) -> None:
     """--length, --team-size, --field, --profile: the world of a game."""
-    p.add_argument("--length", type=positive_float, default=default_length, metavar="SECONDS",
-                   help=f"game length in simulated seconds (default {default_length:g}; "
+    p.add_argument("--length", type=limits.game_seconds, default=default_length,
+                   metavar="SECONDS",
+                   help=f"game length in simulated seconds, at most "
+                        f"{limits.MAX_GAME_SECONDS:g} (default {default_length:g}; "
                         "TeamBots' standard is 600)")
     p.add_argument("--team-size", type=team_size, default=5, metavar="N",
                    help="robots per side, 1..11 (default 5)")
@@ -80,7 +83,9 @@ def print_json(obj) -> None:
 
 
 def progress(enabled: bool = True):
-    """A rich progress bar on stderr (quiet when disabled or not a terminal)."""
+    """A rich progress bar on stderr; when stderr is not a terminal (a pipe, a log file),
+    a plain progress line every few seconds instead (see :mod:`antsoccer.notice`).
+    Nothing at all when disabled (e.g. --json)."""
     from rich.console import Console
     from rich.progress import (
         BarColumn,
@@ -91,8 +96,24 @@ def progress(enabled: bool = True):
         TimeRemainingColumn,
     )
 
+    from antsoccer.notice import PlainProgress
+
+    class _Progress(Progress):
+        plain = None
+
+        def start(self):
+            super().start()
+            if enabled and not self.console.is_terminal:
+                self.plain = PlainProgress(self)
+                self.plain.start()
+
+        def stop(self):
+            if self.plain is not None:
+                self.plain.stop()
+            super().stop()
+
     console = Console(stderr=True)
-    return Progress(
+    return _Progress(
         TextColumn("[bold]{task.description}"),
         BarColumn(),
         MofNCompleteColumn(),
@@ -103,3 +124,28 @@ def progress(enabled: bool = True):
         disable=not enabled or not console.is_terminal,
         transient=True,
     )
+
+
+def seed_argument(p: argparse.ArgumentParser, help_text: str) -> None:
+    """--seed: 0..2**63-1 (Java long seeds; refused outside with one line)."""
+    p.add_argument("--seed", type=limits.seed, default=0, help=help_text)
+
+
+def workers_argument(p: argparse.ArgumentParser, help_text: str | None = None) -> None:
+    """--workers: 1 .. 4 x the cores (more would only queue for the cores)."""
+    p.add_argument("--workers", type=limits.workers, default=None, metavar="W",
+                   help=help_text or f"parallel processes, 1..{limits.max_workers()} "
+                                     "(default: all cores)")
+
+
+def team_module_argument(p: argparse.ArgumentParser) -> None:
+    """--team-module FILE.py:Class (repeatable): a user's team, playable by its name."""
+    p.add_argument("--team-module", action="append", default=[], metavar="FILE.py:Class",
+                   help="load a team of your own (a subclass of antsoccer.Team) from a Python "
+                        "file; it plays under the class's `name`; repeatable")
+
+
+def load_user_teams(args) -> None:
+    from antsoccer.teams.user import load_team_modules
+
+    load_team_modules(getattr(args, "team_module", None))

@@ -4,13 +4,17 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from antsoccer import limits
 from antsoccer.commands.common import (
     add_match_arguments,
+    load_user_teams,
     match_config,
-    positive_int,
     print_json,
     progress,
+    seed_argument,
+    team_module_argument,
 )
+from antsoccer.fileio import check_output_file
 from antsoccer.match import Game, sized_config
 from antsoccer.teams.registry import get_team
 
@@ -21,10 +25,11 @@ HELP = "play seeded games between two teams and print the scores"
 def add_arguments(p) -> None:
     p.add_argument("west", help="West team (registry name, see `antsoccer teams`)")
     p.add_argument("east", help="East team")
-    p.add_argument("--games", type=positive_int, default=1, help="number of games (default 1)")
-    p.add_argument("--seed", type=int, default=0,
-                   help="seed of the first game; game i uses seed+i (default 0)")
+    p.add_argument("--games", type=limits.games, default=1,
+                   help=f"number of games, 1..{limits.MAX_GAMES:,} (default 1)")
+    seed_argument(p, "seed of the first game, 0..2**63-1; game i uses seed+i (default 0)")
     add_match_arguments(p)
+    team_module_argument(p)
     p.add_argument("--record", metavar="FILE", default=None,
                    help="record the game to FILE (.npz); with several games, FILE-<i>.npz")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
@@ -52,8 +57,14 @@ def summarize(games: list[dict]) -> dict:
 
 
 def run(args) -> int:
+    load_user_teams(args)
     west, east = get_team(args.west), get_team(args.east)
+    limits.check_seed_range(args.seed, args.games)
     cfg = sized_config(match_config(args), west.name, east.name)
+    if args.record:  # refuse a foreign file before playing anything
+        for i in range(args.games):
+            check_output_file(record_path(args.record, i, args.games), "--record",
+                              make_folder=True)
     games = []
     with progress(not args.json and args.games > 1) as bar:
         task = bar.add_task(f"{west.name} vs {east.name}", total=args.games)

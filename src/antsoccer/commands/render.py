@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from antsoccer import limits
 from antsoccer.commands.common import positive_int
+from antsoccer.errors import ConfigError
+from antsoccer.fileio import check_output_file
 from antsoccer.recording import Recording
 
 NAME = "render"
@@ -18,7 +21,9 @@ def add_arguments(p) -> None:
                    help="start time in seconds")
     p.add_argument("--to", dest="stop", type=float, default=None, metavar="T",
                    help="end time in seconds (a PNG shows this moment)")
-    p.add_argument("--width", type=positive_int, default=640, help="image width in pixels")
+    p.add_argument("--width", type=limits.width, default=640,
+                   help=f"image width in pixels, {limits.MIN_WIDTH}..{limits.MAX_WIDTH} "
+                        "(default 640; the height follows the field)")
     p.add_argument("--fps", type=positive_int, default=None,
                    help="frames per second (default: GIF 10, MP4 20)")
     p.add_argument("--overlays", default="", metavar="LIST",
@@ -28,12 +33,34 @@ def add_arguments(p) -> None:
                         "roles), or all")
 
 
+def check_animation_size(rec: Recording, args) -> None:
+    """An animation keeps every frame in memory until it is written: bound frames x pixels
+    before drawing any (a PNG is one frame)."""
+    if not str(args.out).lower().endswith((".gif", ".mp4")):
+        return
+    first = 0 if args.start is None else max(0, int(round(args.start / rec.dt)))
+    last = rec.n_ticks - 1 if args.stop is None else int(round(args.stop / rec.dt))
+    fps = args.fps or (20 if str(args.out).lower().endswith(".mp4") else 10)
+    step = max(1, int(round(1.0 / (fps * rec.dt))))
+    frames = max(0, last - first) // step + 1
+    # the field is about 1.8:1 (length:width with the border): height ~ 0.6 x width
+    nbytes = frames * args.width * int(args.width * 0.6) * 3
+    if frames > limits.MAX_FRAMES or nbytes > limits.MAX_ANIMATION_BYTES:
+        raise ConfigError(
+            f"that animation would be {frames:,} frames of {args.width} pixels wide "
+            f"(~{nbytes / 2**30:.1f} GiB in memory); the limits are {limits.MAX_FRAMES:,} "
+            f"frames and {limits.MAX_ANIMATION_BYTES // 2**30} GiB: lower --fps or --width, "
+            "or render a part with --from/--to")
+
+
 def run(args) -> int:
     from antsoccer.viewer.draw import check_overlays
     from antsoccer.viewer.export import export
 
     overlays = check_overlays(args.overlays)  # refuse a typo before reading anything
+    check_output_file(args.out, "--out", make_folder=True)  # a file of the user's: refused
     rec = Recording.load(args.file)
+    check_animation_size(rec, args)
     out = export(rec, args.out, args.start, args.stop, width=args.width, fps=args.fps,
                  overlays=overlays)
     print(f"wrote {out}")

@@ -5,7 +5,8 @@ from __future__ import annotations
 import shlex
 import sys
 
-from antsoccer.commands.common import positive_float, positive_int, progress
+from antsoccer import limits
+from antsoccer.commands.common import progress, workers_argument
 from antsoccer.experiments.curriculum import PAPER_STAGES
 from antsoccer.parallel import default_workers
 from antsoccer.teams.registry import get_team
@@ -18,18 +19,18 @@ HELP = ("the paper's experiment: empty field -> NullTeam -> BrianTeam -> MarketT
 def add_arguments(p) -> None:
     p.add_argument("--quick", action="store_true",
                    help="a smaller run (4 seeds x 150 games per stage) with every output")
-    p.add_argument("--seeds", type=positive_int, default=None,
-                   help="independent seeds (default 8; 4 with --quick)")
-    p.add_argument("--games", type=positive_int, default=None, metavar="N",
+    p.add_argument("--seeds", type=limits.seeds, default=None,
+                   help=f"independent seeds, 1..{limits.MAX_SEEDS} (default 8; 4 with --quick)")
+    p.add_argument("--games", type=limits.games, default=None, metavar="N",
                    help="games per stage (default 300, the paper's; 150 with --quick)")
-    p.add_argument("--length", type=positive_float, default=120.0, metavar="SECONDS",
-                   help="game length (default 120, the paper's)")
+    p.add_argument("--length", type=limits.game_seconds, default=120.0, metavar="SECONDS",
+                   help=f"game length, at most {limits.MAX_GAME_SECONDS:g} (default 120, the "
+                        "paper's)")
     p.add_argument("--opponents", default=",".join(o for o, _ in PAPER_STAGES),
                    help="the curriculum's stages, comma separated (default: the paper's)")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help="change a learner parameter (K, GD, HS, I, D, alpha, ...); repeatable")
-    p.add_argument("--workers", type=positive_int, default=None,
-                   help="parallel processes (default: all cores)")
+    workers_argument(p)
     p.add_argument("--executor", choices=("local", "ray"), default="local",
                    help="local process pool (default) or a Ray cluster")
     p.add_argument("--address", default=None, help="Ray cluster address (with --executor ray)")
@@ -41,23 +42,49 @@ def config_from(args):
     from antsoccer.experiments.reproduce import ReproduceConfig
     from antsoccer.learning.config import LearnerConfig
 
-    opponents = tuple(get_team(o.strip()).name for o in args.opponents.split(",") if o.strip())
+    opponents = tuple(get_team(o).name for o in limits.names_list(args.opponents, "--opponents"))
     LearnerConfig().with_params(args.param)  # validate now: a clear error before any work
     base = ReproduceConfig.quick() if args.quick else ReproduceConfig()
     return ReproduceConfig(seeds=args.seeds or base.seeds,
                            games_per_stage=args.games or base.games_per_stage,
                            length_s=args.length, learner=tuple(args.param),
-                           opponents=opponents or base.opponents)
+                           opponents=opponents)
+
+
+class _interrupt_report:
+    """Ctrl-C: one line saying what is kept and how to go on, then exit code 130."""
+
+    def __init__(self, out: str):
+        self.out = out
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        if kind is KeyboardInterrupt:
+            from antsoccer.errors import Interrupted
+
+            raise Interrupted(f"interrupted; the games played so far are saved in "
+                              f"{self.out}/results.sqlite: run the same command again to "
+                              "resume") from None
+        return False
 
 
 def run(args) -> int:
     from antsoccer.experiments import reproduce
+    from antsoccer.fileio import claim_run_dir
+    from antsoccer.notice import say
 
     cfg = config_from(args)
     out = args.out or ("runs/quick" if args.quick else "runs/paper")
+    claim_run_dir(out)  # refuses a file or a folder of the user's own before any work
     total = sum(spec.total_games for _, _, spec in cfg.units())
     command = "antsoccer " + " ".join(shlex.quote(a) for a in sys.argv[1:])
-    with progress() as bar:
+    workers = args.workers or default_workers()
+    say(f"reproduce: {cfg.seeds} seeds x {len(cfg.opponents)} stages "
+        f"({', '.join(cfg.opponents)}) x {cfg.games_per_stage} games of {cfg.length_s:g} s, "
+        f"{total:,} games in all on {workers} worker(s), into {out}")
+    with _interrupt_report(out), progress() as bar:
         task = bar.add_task(f"reproduce -> {out}", total=total)
         done_units = set()
 
@@ -76,8 +103,8 @@ def run(args) -> int:
                 bar.advance(task, len(st.games()))
         except FileNotFoundError:
             pass
-        summary = reproduce.run(cfg, out, args.workers or default_workers(), args.executor,
-                                args.address, command, on_progress)
+        summary = reproduce.run(cfg, out, workers, args.executor, args.address, command,
+                                on_progress)
     print(f"wrote {out}/results.sqlite, figure5.png, figure5.svg, formation.png, report.md, "
           f"summary.json ({summary['wall_time_s']:.1f} s)")
     for st in summary["stages"]:

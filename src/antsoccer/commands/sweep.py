@@ -5,7 +5,8 @@ from __future__ import annotations
 import shlex
 import sys
 
-from antsoccer.commands.common import positive_float, positive_int, progress
+from antsoccer import limits
+from antsoccer.commands.common import progress, workers_argument
 from antsoccer.errors import ConfigError
 from antsoccer.parallel import default_workers
 from antsoccer.teams.registry import get_team
@@ -17,17 +18,25 @@ HELP = ("the paper's hyper-parameter study: every combination of the given value
 
 def add_arguments(p) -> None:
     p.add_argument("--param", action="append", required=True, metavar="NAME=V1,V2,...",
-                   help="a learner parameter and its values (K, HS, GD, I, D, alpha, ...); "
-                        "repeat for several")
-    p.add_argument("--seeds", type=positive_int, default=2, help="seeds per combination")
-    p.add_argument("--games", type=positive_int, default=50, help="games per stage")
-    p.add_argument("--length", type=positive_float, default=120.0, metavar="SECONDS")
+                   help="a learner parameter and its values (K, HS, GD, I, D, alpha, ...), "
+                        "e.g. K=0.3,0.5,0.7; repeat for several: every combination is run")
+    p.add_argument("--seeds", type=limits.seeds, default=2,
+                   help="seeds per combination (default 2)")
+    p.add_argument("--games", type=limits.games, default=50, metavar="N",
+                   help="games per stage (default 50)")
+    p.add_argument("--length", type=limits.game_seconds, default=120.0, metavar="SECONDS",
+                   help="game length in simulated seconds (default 120, the paper's)")
     p.add_argument("--opponents", default="empty,null,brian",
-                   help="the stages, comma separated (default: the paper's three teams)")
-    p.add_argument("--workers", type=positive_int, default=None)
-    p.add_argument("--executor", choices=("local", "ray"), default="local")
-    p.add_argument("--address", default=None, help="Ray cluster address")
-    p.add_argument("--out", default="runs/sweep", metavar="DIR")
+                   help="the stages, comma separated (default: empty,null,brian, the paper's "
+                        "three teams)")
+    workers_argument(p)
+    p.add_argument("--executor", choices=("local", "ray"), default="local",
+                   help="local process pool (default) or a Ray cluster")
+    p.add_argument("--address", default=None,
+                   help="Ray cluster address (with --executor ray; default: start Ray here)")
+    p.add_argument("--out", default="runs/sweep", metavar="DIR",
+                   help="run directory (default runs/sweep); a run there with the same "
+                        "options is resumed")
 
 
 def run(args) -> int:
@@ -38,20 +47,29 @@ def run(args) -> int:
     names = [n for n, _ in params]
     if len(set(names)) != len(names):
         raise ConfigError(f"a parameter is given twice: {', '.join(names)}")
-    opponents = tuple(get_team(o.strip()).name for o in args.opponents.split(",") if o.strip())
+    opponents = tuple(get_team(o).name for o in limits.names_list(args.opponents, "--opponents"))
     cfg = SweepConfig(params=tuple((n, tuple(v)) for n, v in params), seeds=args.seeds,
                       games_per_stage=args.games, length_s=args.length, opponents=opponents)
+    from antsoccer.commands.reproduce import _interrupt_report
+    from antsoccer.fileio import claim_run_dir
+    from antsoccer.notice import say
+
+    claim_run_dir(args.out)  # refuses a file or a folder of the user's own before any work
     total = sum(spec.total_games for _, _, spec in cfg.units())
     command = "antsoccer " + " ".join(shlex.quote(a) for a in sys.argv[1:])
-    with progress() as bar:
+    workers = args.workers or default_workers()
+    say(f"sweep: {len(cfg.combos())} combinations x {cfg.seeds} seeds, stages "
+        f"{', '.join(cfg.opponents)} of {cfg.games_per_stage} games: {total:,} games on "
+        f"{workers} worker(s), into {args.out}")
+    with _interrupt_report(args.out), progress() as bar:
         task = bar.add_task(f"sweep {len(cfg.combos())} combinations", total=total)
 
         def on_progress(combo, seed, rows):
             bar.advance(task, len(rows))
             bar.update(task, description=f"{combo} seed {seed}")
 
-        path = run_sweep(cfg, args.out, args.workers or default_workers(), args.executor,
-                         args.address, command, on_progress)
+        path = run_sweep(cfg, args.out, workers, args.executor, args.address, command,
+                         on_progress)
     print(f"wrote {path}, {args.out}/sweep.png and {args.out}/results.sqlite")
     print(path.read_text().split("## Every combination")[0].strip())
     return 0

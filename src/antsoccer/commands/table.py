@@ -79,6 +79,10 @@ def draw(table: ExperienceTable, out: str) -> None:
 
 
 def run(args) -> int:
+    from antsoccer.fileio import check_output_file
+
+    if args.png:  # a missing folder or a file of the user's: refused before any output
+        check_output_file(args.png, "--png")
     table = ExperienceTable.load(args.file)
     rows = mapping_rows(table)
     if args.json:

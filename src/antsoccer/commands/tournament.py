@@ -6,33 +6,42 @@ import csv
 import itertools
 from pathlib import Path
 
+from antsoccer import limits
 from antsoccer.commands.common import (
     add_match_arguments,
+    load_user_teams,
     match_config,
-    positive_int,
     print_json,
     progress,
+    seed_argument,
+    team_module_argument,
+    workers_argument,
 )
 from antsoccer.errors import ConfigError
+from antsoccer.fileio import check_output_file
 from antsoccer.learning.score import score_rate
 from antsoccer.match import sized_config
 from antsoccer.parallel import default_workers, play_many
 from antsoccer.teams.registry import get_team
 
 NAME = "tournament"
-HELP = "play every pair of teams on both sides and print a results table"
+HELP = ("play every pair of teams on both sides; print the standings and the "
+        "head-to-head table")
 
 
 def add_arguments(p) -> None:
     p.add_argument("teams", nargs="+", metavar="TEAM", help="two or more registry names")
-    p.add_argument("--games", type=positive_int, default=10,
+    p.add_argument("--games", type=limits.games, default=10,
                    help="games per pair and side (default 10)")
-    p.add_argument("--seed", type=int, default=0, help="seed of each pairing's first game")
+    seed_argument(p, "seed of each pairing's first game, 0..2**63-1 (default 0)")
     add_match_arguments(p, default_length=120.0)
-    p.add_argument("--workers", type=positive_int, default=None,
-                   help="parallel processes (default: all cores)")
+    workers_argument(p)
+    team_module_argument(p)
     p.add_argument("--out", metavar="FILE", default=None, help="write one CSV row per game")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+
+
+CSV_COLUMNS = ("west", "east", "seed", "west_goals", "east_goals")
 
 
 def pair_rows(games: list[dict]) -> list[dict]:
@@ -76,10 +85,56 @@ def team_table(games: list[dict], teams: list[str]) -> list[dict]:
     return sorted(out, key=lambda r: (-(r["wins"] - r["losses"]), -r["mean_score_rate"]))
 
 
+def head_to_head(games: list[dict], teams: list[str]) -> dict[str, dict[str, dict]]:
+    """h[a][b]: team a against team b over their games on both sides: games, mean goal
+    difference per game (a's goals minus b's), and a's wins, draws, losses."""
+    h: dict[str, dict[str, dict]] = {a: {} for a in teams}
+    for g in games:
+        if g["west"] == g["east"]:
+            continue
+        for a, b, own, opp in ((g["west"], g["east"], g["west_goals"], g["east_goals"]),
+                               (g["east"], g["west"], g["east_goals"], g["west_goals"])):
+            c = h.setdefault(a, {}).setdefault(b, {"games": 0, "goal_diff": 0, "wins": 0,
+                                                   "draws": 0, "losses": 0})
+            c["games"] += 1
+            c["goal_diff"] += own - opp
+            c["wins" if own > opp else "draws" if own == opp else "losses"] += 1
+    for row in h.values():
+        for c in row.values():
+            c["mean_goal_diff"] = c.pop("goal_diff") / c["games"]
+    return h
+
+
+def head_to_head_lines(h: dict, order: list[str]) -> list[str]:
+    """The README's head-to-head table as text: row team vs column team."""
+    def cell(a, b):
+        c = h.get(a, {}).get(b)
+        if a == b or c is None:
+            return "-"
+        return f"{c['mean_goal_diff']:+.1f} ({c['wins']}-{c['draws']}-{c['losses']})"
+
+    cells = [[cell(a, b) for b in order] for a in order]
+    first = max(len("row vs column"), *(len(t) for t in order)) + 2
+    widths = [max(len(order[j]), *(len(row[j]) for row in cells)) + 2
+              for j in range(len(order))]
+    lines = ["head to head: the row team's mean goal difference per game against the column "
+             "team, and its wins-draws-losses",
+             "row vs column".ljust(first) + "".join(t.rjust(w) for t, w in zip(order, widths))]
+    for a, row in zip(order, cells):
+        lines.append(a.ljust(first) + "".join(c.rjust(w) for c, w in zip(row, widths)))
+    return lines
+
+
 def run(args) -> int:
+    from antsoccer.teams.user import load_team_modules
+
+    load_user_teams(args)
     teams = [get_team(t).name for t in args.teams]
     if len(set(teams)) < 2:
         raise ConfigError("a tournament needs at least two different teams")
+    limits.check_seed_range(args.seed, args.games)
+    if args.out:
+        check_output_file(args.out, "--out", csv_header=CSV_COLUMNS, make_folder=True)
     cfg = match_config(args)
     jobs = []
     for a, b in itertools.permutations(dict.fromkeys(teams), 2):
@@ -89,7 +144,8 @@ def run(args) -> int:
     workers = args.workers or default_workers()
     with progress(not args.json) as bar:
         task = bar.add_task("tournament", total=len(jobs))
-        for g in play_many(jobs, workers):
+        # workers load the user's team files too (a spawned worker inherits nothing)
+        for g in play_many(jobs, workers, load_team_modules, (args.team_module,)):
             games.append(g)
             bar.advance(task)
     if args.out:
@@ -97,20 +153,24 @@ def run(args) -> int:
         path.parent.mkdir(parents=True, exist_ok=True)
         with path.open("w", newline="") as fh:
             writer = csv.writer(fh)
-            writer.writerow(["west", "east", "seed", "west_goals", "east_goals"])
+            writer.writerow(CSV_COLUMNS)
             for g in games:
                 writer.writerow([g["west"], g["east"], g["seed"], g["west_goals"],
                                  g["east_goals"]])
     table = team_table(games, list(dict.fromkeys(teams)))
+    h2h = head_to_head(games, [r["team"] for r in table])
     if args.json:
         print_json({"length_s": cfg.rules.length_s, "games_per_pair_and_side": args.games,
-                    "results": pair_rows(games), "table": table})
+                    "results": pair_rows(games), "table": table, "head_to_head": h2h})
         return 0
     print(f"{'team':<12}{'games':>6}{'GF':>6}{'GA':>6}{'W':>5}{'D':>5}{'L':>5}"
           f"{'score-rate':>12}")
     for r in table:
         print(f"{r['team']:<12}{r['games']:>6}{r['goals_for']:>6}{r['goals_against']:>6}"
               f"{r['wins']:>5}{r['draws']:>5}{r['losses']:>5}{r['mean_score_rate']:>12.2f}")
+    print()
+    for line in head_to_head_lines(h2h, [r["team"] for r in table]):
+        print(line)
     if args.out:
         print(f"wrote {args.out} ({len(games)} games)")
     return 0

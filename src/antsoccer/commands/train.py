@@ -10,13 +10,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from antsoccer import limits
 from antsoccer.commands.common import (
     add_match_arguments,
     match_config,
-    positive_int,
     print_json,
     progress,
+    seed_argument,
 )
+from antsoccer.errors import ConfigError
 from antsoccer.learning.config import LearnerConfig
 from antsoccer.learning.score import score_rate
 from antsoccer.learning.table import ExperienceTable
@@ -31,9 +33,8 @@ HELP = "train the learning team (braitenberg) against a team, carrying one table
 def add_arguments(p) -> None:
     p.add_argument("--against", required=True, metavar="TEAM",
                    help="opponent (registry name, e.g. empty, null, brian)")
-    p.add_argument("--games", type=positive_int, default=10, help="games to play (default 10)")
-    p.add_argument("--seed", type=int, default=0,
-                   help="seed of the first game; game i uses seed+i (default 0)")
+    p.add_argument("--games", type=limits.games, default=10, help="games to play (default 10)")
+    seed_argument(p, "seed of the first game, 0..2**63-1; game i uses seed+i (default 0)")
     p.add_argument("--table", required=True, metavar="FILE",
                    help="experience table (JSON): loaded first if it exists, saved at the end")
     p.add_argument("--config", metavar="FILE", default=None,
@@ -59,10 +60,27 @@ def _learner_config(args, table: ExperienceTable | None) -> LearnerConfig:
     return config.with_params(args.param)
 
 
+def _can_create(path: Path) -> bool:
+    import os
+
+    folder = path.parent if str(path.parent) else Path(".")
+    while not folder.exists() and folder != folder.parent:
+        folder = folder.parent  # save() creates missing folders under the first existing one
+    return folder.is_dir() and os.access(folder, os.W_OK)
+
+
 def run(args) -> int:
     opponent = get_team(args.against)
+    limits.check_seed_range(args.seed, args.games)
     path = Path(args.table)
+    if path.is_dir():
+        raise ConfigError(f"--table {path} is a directory; give a table file (JSON)")
+    # an existing file must be a table (load refuses anything else before any game), and
+    # a new one must be writable: found out now, not after the games
     existing = ExperienceTable.load(path) if path.exists() else None
+    if not args.freeze and not (path.exists() or _can_create(path)):
+        raise ConfigError(f"--table {path}: cannot create a file there (missing or "
+                          "unwritable folder)")
     config = _learner_config(args, existing)
     team = LearningTeam(config, existing, freeze=args.freeze)
     learner, other = ("braitenberg", opponent.name)

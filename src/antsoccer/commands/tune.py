@@ -13,7 +13,8 @@ import os
 import shlex
 import time
 
-from antsoccer.commands.common import positive_float, positive_int, print_json
+from antsoccer import limits
+from antsoccer.commands.common import print_json
 from antsoccer.errors import ConfigError
 
 NAME = "tune"
@@ -24,16 +25,21 @@ def add_arguments(p) -> None:
     p.add_argument("team", help="the team to tune (only: market)")
     p.add_argument("--against", default="brian,schema,aik", metavar="TEAMS",
                    help="comma-separated panel of opponents (default brian,schema,aik)")
-    p.add_argument("--games", type=positive_int, default=2, metavar="N",
+    p.add_argument("--games", type=limits.games, default=2, metavar="N",
                    help="seeds per opponent; each is played on both sides (default 2)")
-    p.add_argument("--population", type=positive_int, default=16, metavar="P",
-                   help="individuals per generation, at least 2 (default 16)")
-    p.add_argument("--generations", type=positive_int, default=10, metavar="G",
+    p.add_argument("--population", type=limits.bounded_int(2, 10_000, "a population size"),
+                   default=16, metavar="P",
+                   help="individuals per generation, 2..10,000 (default 16)")
+    p.add_argument("--generations", type=limits.bounded_int(1, 100_000, "a number of "
+                                                             "generations"),
+                   default=10, metavar="G",
                    help="generations after the initial one (default 10)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the run (default 0)")
-    p.add_argument("--workers", type=positive_int, default=None, metavar="W",
-                   help="evaluation processes (default: the number of cores)")
-    p.add_argument("--length", type=positive_float, default=120.0, metavar="SECONDS",
+    p.add_argument("--seed", type=limits.seed, default=0,
+                   help="seed of the run, 0..2**63-1 (default 0)")
+    p.add_argument("--workers", type=limits.workers, default=None, metavar="W",
+                   help=f"evaluation processes, 1..{limits.max_workers()} (default: the number "
+                        "of cores)")
+    p.add_argument("--length", type=limits.game_seconds, default=120.0, metavar="SECONDS",
                    help="game length in simulated seconds (default 120)")
     p.add_argument("--start", default=None, metavar="FILE",
                    help="start from this parameter file (default: the hand-set values)")
@@ -70,7 +76,7 @@ def run(args) -> int:
     from antsoccer.teams import market_params as MP
 
     ga.require_deap()
-    args.against_list = [t.strip() for t in args.against.split(",") if t.strip()]
+    args.against_list = limits.names_list(args.against, "--against")
     start = MP.load(args.start) if args.start else MP.HAND_DEFAULTS
     if args.population < 2:
         raise ConfigError(f"--population must be at least 2, got {args.population}")

@@ -9,7 +9,13 @@ while you watch, and the page's heatmap lights up the entries it updates.
 
 from __future__ import annotations
 
-from antsoccer.commands.common import add_match_arguments, match_config
+from antsoccer.commands.common import (
+    add_match_arguments,
+    load_user_teams,
+    match_config,
+    seed_argument,
+    team_module_argument,
+)
 
 NAME = "watch"
 HELP = "watch a game live in the browser (local web server)"
@@ -18,8 +24,9 @@ HELP = "watch a game live in the browser (local web server)"
 def add_arguments(p) -> None:
     p.add_argument("west", help="West team (registry name, see `antsoccer teams`)")
     p.add_argument("east", help="East team")
-    p.add_argument("--seed", type=int, default=0, help="the game's seed (default 0)")
+    seed_argument(p, "the game's seed, 0..2**63-1 (default 0)")
     add_match_arguments(p)
+    team_module_argument(p)
     p.add_argument("--table", metavar="FILE", default=None,
                    help="experience table for the learning team (braitenberg), written by "
                         "`antsoccer train`")
@@ -40,6 +47,7 @@ def run(args) -> int:
     from antsoccer.viewer.live import LiveGame
     from antsoccer.viewer.server import LiveApp, make_server, run_until_interrupted
 
+    load_user_teams(args)
     west, east = get_team(args.west).name, get_team(args.east).name
     cfg = match_config(args)
 

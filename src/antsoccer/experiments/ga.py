@@ -181,12 +181,21 @@ class _Evaluator:
             import multiprocessing as mp
             from concurrent.futures import ProcessPoolExecutor
 
-            self.pool = ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"))
+            from antsoccer.workers import pool_initializer
+
+            init, initargs = pool_initializer()  # workers end with us, ignore Ctrl-C
+            self.pool = ProcessPoolExecutor(self.workers, mp_context=mp.get_context("spawn"),
+                                            initializer=init, initargs=initargs)
         return self
 
     def __exit__(self, *exc):
         if self.pool is not None:
-            self.pool.shutdown(wait=True, cancel_futures=True)
+            if exc[0] is not None:  # interrupted or failed: end the workers now
+                from antsoccer.workers import stop_pool
+
+                stop_pool(self.pool)
+            else:
+                self.pool.shutdown(wait=True, cancel_futures=True)
         return False
 
     def map(self, tasks, done: Callable[[], None] | None = None) -> list[float]:
@@ -217,7 +226,9 @@ def _atomic_write_json(path: Path, doc: dict) -> None:
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             json.dump(doc, fh, indent=1)
             fh.write("\n")
-        os.chmod(tmp, 0o644)  # mkstemp makes it private; this is an ordinary file
+        from antsoccer.fileio import ordinary_mode
+
+        os.chmod(tmp, ordinary_mode(path))  # mkstemp makes it 0600; keep umask / old mode
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

@@ -19,12 +19,19 @@ from antsoccer.experiments.store import ResultsStore
 
 
 class LocalExecutor:
-    """A pool of worker processes on this machine (spawned: nothing inherited by fork)."""
+    """A pool of worker processes on this machine (spawned: nothing inherited by fork).
+
+    The workers end when this process dies, even by SIGKILL, and ignore Ctrl-C (the driver
+    stops them); see :mod:`antsoccer.workers`."""
 
     def __init__(self, workers: int):
+        from antsoccer.workers import pool_initializer
+
         self.workers = max(1, int(workers))
+        init, initargs = pool_initializer()
         self.pool = ProcessPoolExecutor(max_workers=self.workers,
-                                        mp_context=mp.get_context("spawn"))
+                                        mp_context=mp.get_context("spawn"),
+                                        initializer=init, initargs=initargs)
 
     def submit(self, fn, *args):
         return self.pool.submit(fn, *args)
@@ -38,7 +45,12 @@ class LocalExecutor:
         return handle.result()
 
     def shutdown(self, cancel: bool = False) -> None:
-        self.pool.shutdown(wait=not cancel, cancel_futures=cancel)
+        if cancel:  # interrupted: what the workers are computing is not kept
+            from antsoccer.workers import stop_pool
+
+            stop_pool(self.pool)
+        else:
+            self.pool.shutdown()
 
 
 class RayExecutor:

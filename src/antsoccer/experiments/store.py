@@ -139,9 +139,37 @@ class ResultsStore:
             raise FileFormatError(f"no results.sqlite in {run_dir}")
         return cls(path, None)
 
+    @classmethod
+    def open_reader(cls, run_dir: str | Path) -> ResultsStore:
+        """The store of `run_dir` opened read-only, without the driver's lock: a run that
+        is still going can be read (WAL gives a reader a consistent snapshot)."""
+        path = Path(run_dir) / "results.sqlite"
+        if not path.is_file():
+            raise FileFormatError(f"no results.sqlite in {run_dir}")
+        self = cls.__new__(cls)
+        self.path = path
+        self._lock = None
+        try:
+            self.db = sqlite3.connect(f"file:{path.resolve()}?mode=ro", uri=True, timeout=5.0,
+                                      isolation_level=None)
+            meta = dict(self.db.execute("SELECT key, value FROM meta"))
+        except sqlite3.DatabaseError as exc:
+            raise FileFormatError(f"{path} is not a readable results database ({exc})"
+                                  ) from None
+        if meta.get("format") != FORMAT:
+            self.db.close()
+            raise FileFormatError(f"{path} is not an antsoccer results database")
+        if meta.get("version") != str(VERSION):
+            self.db.close()
+            raise FileFormatError(f"{path}: results format version {meta.get('version')}, "
+                                  f"this antsoccer reads {VERSION}")
+        self.config = json.loads(meta["config"])
+        return self
+
     def close(self) -> None:
         self.db.close()
-        self._lock.close()
+        if self._lock is not None:
+            self._lock.close()
 
     def __enter__(self):
         return self

@@ -24,10 +24,7 @@ holding non-finite values, or (when a config is given) made with another grid (G
 
 from __future__ import annotations
 
-import contextlib
 import json
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -87,20 +84,9 @@ class ExperienceTable:
         if not np.all(np.isfinite(self.q)):
             raise FileFormatError("refusing to save a table with non-finite Q values")
         text = json.dumps(self.to_dict(), indent=1, allow_nan=False)
-        folder = path.parent if str(path.parent) else Path(".")
-        folder.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
-        try:
-            with os.fdopen(fd, "w") as fh:
-                fh.write(text)
-                fh.write("\n")
-                fh.flush()
-                os.fsync(fh.fileno())
-            os.replace(tmp, path)
-        except BaseException:
-            with contextlib.suppress(OSError):
-                os.unlink(tmp)
-            raise
+        from antsoccer.fileio import atomic_write  # keeps the umask / the old file's mode
+
+        atomic_write(path, lambda fh: fh.write(text + "\n"), binary=False, fsync=True)
         return path
 
     @classmethod

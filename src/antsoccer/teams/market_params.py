@@ -213,7 +213,9 @@ def save(path, values, provenance: dict | None = None) -> Path:
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             fh.write(text)
-        os.chmod(tmp, 0o644)  # mkstemp makes it private; this is an ordinary file
+        from antsoccer.fileio import ordinary_mode
+
+        os.chmod(tmp, ordinary_mode(path))  # mkstemp makes it 0600; keep umask / old mode
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

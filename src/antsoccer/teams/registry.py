@@ -56,9 +56,15 @@ def register_python_team(cls: type, name: str | None = None, description: str = 
 
 def get_team(name: str) -> TeamSpec:
     key = str(name).strip().lower()
+    if key not in _ALIASES and key:  # perhaps an installed package's team (entry point)
+        from antsoccer.teams.user import load_entry_point_teams
+
+        load_entry_point_teams(only=key)
     if key not in _ALIASES:
         raise UnknownTeamError(
-            f"unknown team {name!r}; known teams: {', '.join(sorted(_REGISTRY))}"
+            f"unknown team {name!r}; known teams: {', '.join(sorted(_REGISTRY))} (a team of "
+            "your own: --team-module FILE.py:Class, or a package's 'antsoccer.teams' entry "
+            "point)"
         )
     return _REGISTRY[_ALIASES[key]]
 
@@ -68,6 +74,10 @@ def team_names() -> list[str]:
 
 
 def all_teams() -> list[TeamSpec]:
+    """Every team: built-in, registered, and those of installed packages (entry points)."""
+    from antsoccer.teams.user import load_entry_point_teams
+
+    load_entry_point_teams()
     return [_REGISTRY[n] for n in team_names()]
 
 

@@ -1,0 +1,107 @@
+"""Telling the user what a command is doing while it cannot show results yet.
+
+- :class:`SlowNotice`: a line on stderr when a block (typically numba compiling a game
+  loop on the first run) takes longer than a second; nothing when it is quick.
+- :class:`PlainProgress`: progress lines on stderr every few seconds when stderr is not a
+  terminal (a log file, a pipe, CI), where rich's live bar shows nothing.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import sys
+import threading
+
+#: seconds between plain progress lines (ANTSOCCER_PROGRESS_S overrides; tests use it)
+PROGRESS_EVERY_S = 5.0
+#: a block slower than this gets its notice line
+NOTICE_AFTER_S = 1.0
+
+
+def say(line: str) -> None:
+    """One line on stderr, now."""
+    with contextlib.suppress(OSError, ValueError):  # stderr closed (a pipe gone away)
+        print(line, file=sys.stderr, flush=True)
+
+
+def progress_every() -> float:
+    try:
+        return max(0.05, float(os.environ.get("ANTSOCCER_PROGRESS_S", PROGRESS_EVERY_S)))
+    except ValueError:
+        return PROGRESS_EVERY_S
+
+
+class SlowNotice:
+    """``with SlowNotice("compiling ..."):`` prints the message on stderr if the block is
+    still running after `after` seconds (once); a quick block prints nothing."""
+
+    def __init__(self, message: str, after: float = NOTICE_AFTER_S):
+        self.message = message
+        self.after = after
+        self.timer: threading.Timer | None = None
+        self.printed = False
+
+    def _fire(self) -> None:
+        self.printed = True
+        say(self.message)
+
+    def __enter__(self):
+        self.timer = threading.Timer(self.after, self._fire)
+        self.timer.daemon = True
+        self.timer.start()
+        return self
+
+    def __exit__(self, *exc):
+        if self.timer is not None:
+            self.timer.cancel()
+        return False
+
+
+def _duration(seconds: float | None) -> str:
+    if seconds is None or seconds != seconds:
+        return "?"
+    seconds = int(round(seconds))
+    if seconds < 60:
+        return f"{seconds} s"
+    if seconds < 3600:
+        return f"{seconds // 60} min {seconds % 60:02d} s"
+    return f"{seconds // 3600} h {seconds % 3600 // 60:02d} min"
+
+
+class PlainProgress:
+    """A thread that prints each task of a rich ``Progress`` as a line on stderr every
+    `every` seconds: ``description: done/total (pct %), elapsed, about N left``."""
+
+    def __init__(self, progress, every: float | None = None):
+        self.progress = progress
+        self.every = progress_every() if every is None else every
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._loop, daemon=True,
+                                        name="antsoccer-progress")
+        self._last: dict = {}
+
+    def start(self) -> None:
+        self._thread.start()
+
+    def stop(self) -> None:
+        self._stop.set()
+        if self._thread.is_alive():
+            self._thread.join(1.0)
+
+    def line(self, task) -> str:
+        done, total = int(task.completed), task.total
+        text = f"{task.description}: {done:,}"
+        if total:
+            text += f"/{int(total):,} ({100.0 * done / total:.0f} %)"
+        text += f", {_duration(task.elapsed or 0.0)} elapsed"
+        if total and 0 < done < total and task.elapsed:
+            text += f", about {_duration(task.elapsed * (total - done) / done)} left"
+        return text
+
+    def _loop(self) -> None:
+        while not self._stop.wait(self.every):
+            for task in list(self.progress.tasks):
+                if task.finished:
+                    continue
+                say(self.line(task))
