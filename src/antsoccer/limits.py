@@ -50,6 +50,8 @@ def bounded_int(low: int, high: int, what: str = "an integer", why: str = ""):
     """An argparse type: an integer in low..high (the message names both and `why`)."""
     def parse(text: str) -> int:
         value = _int(text, what)
+        if low == 1 and value < 1:
+            raise argparse.ArgumentTypeError(f"expected a positive integer, got {value}")
         if not low <= value <= high:
             raise argparse.ArgumentTypeError(
                 f"must be in {low:,}..{high:,}{' (' + why + ')' if why else ''}, got {value:,}")
@@ -73,7 +75,9 @@ def game_seconds(text: str) -> float:
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a game length in seconds, got {text!r}"
                                          ) from None
-    if not 0 < value <= MAX_GAME_SECONDS:  # also refuses NaN
+    if not value > 0:  # also refuses NaN
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {text}")
+    if not value <= MAX_GAME_SECONDS:
         raise argparse.ArgumentTypeError(
             f"game length must be in (0, {MAX_GAME_SECONDS:g}] seconds (TeamBots' standard "
             f"game is 600), got {text}")
@@ -89,7 +93,9 @@ def workers(text: str) -> int:
     """Worker processes: 1 .. 4 x the cores of this machine."""
     value = _int(text, "a number of worker processes")
     cap = max_workers()
-    if not 1 <= value <= cap:
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {value}")
+    if value > cap:
         raise argparse.ArgumentTypeError(
             f"must be in 1..{cap} (4 per core on this {cpu_count()}-core machine), got {value}")
     return value
