@@ -151,7 +151,7 @@ def test_export_reads_a_run_that_is_still_going(tmp_path, capsys):
     with ResultsStore.open_existing(run):
         assert main(["export", str(run), "--csv"]) == 0
     rows = capsys.readouterr().out.strip().splitlines()
-    assert rows[0].startswith("combo,seed,stage,game") and len(rows) == 1 + 2 + 2
+    assert rows[0].startswith("combo,seed,stage,game") and len(rows) == 1 + 2  # 2 games
 
 
 @pytest.mark.parametrize("mask", [0o022, 0o077, 0o002])
@@ -317,17 +317,22 @@ def test_a_recording_that_inflates_is_refused_from_its_headers(tmp_path, recordi
     _npz_with(bomb, meta, {"robots": (ticks, 5, 3), "ball": (ticks, 2), "score": (ticks, 2),
                            "aux": (ticks, 5, 2)}, fill_bytes=300 << 20)
     assert bomb.stat().st_size < 3 << 20
+    # the peak RSS of the process, before and after (Linux keeps the forking parent's
+    # peak across exec, so compare the two)
     code = ("import resource, sys\n"
             "from antsoccer.errors import FileFormatError\n"
             "from antsoccer.recording import Recording\n"
+            "peak = lambda: resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024\n"
+            "before = peak()\n"
             "try:\n    Recording.load(sys.argv[1])\n"
             "except FileFormatError as e:\n    print(e)\n"
-            "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024)\n")
+            "print(before, peak())\n")
     out = subprocess.run([sys.executable, "-c", code, str(bomb)], capture_output=True,
                          text=True, timeout=300)
-    message, peak_mb = out.stdout.strip().splitlines()
+    message, peaks = out.stdout.strip().splitlines()
     assert "beyond what a game of 81 ticks" in message and "'robots'" in message
-    assert int(peak_mb) < 200  # reading the member would take 600 MB
+    before, after = map(int, peaks.split())
+    assert after - before < 100  # reading the member would take 600 MB
 
 
 def test_a_recording_holding_nan_is_refused(tmp_path, recording):
@@ -392,7 +397,7 @@ def test_long_commands_print_progress_lines_when_piped(tmp_path):
 
 TEAM_FILE = '''
 import numpy as np
-from antsoccer import Team
+from antsoccer.teams import Team
 
 
 class Chasers(Team):
