@@ -151,6 +151,8 @@ def sized_config(cfg: MatchConfig, west, east) -> MatchConfig:
 
 #: pairs of teams that played a game in this process (their code is compiled or loaded)
 _SEEN_PAIRS: set = set()
+#: pairs whose compile notice was printed (once per process)
+_NOTICED_PAIRS: set = set()
 
 
 def _first_run_notice(west: str, east: str):
@@ -160,10 +162,11 @@ def _first_run_notice(west: str, east: str):
 
     from antsoccer.notice import SlowNotice
 
-    if (west, east) in _SEEN_PAIRS:
+    if (west, east) in _SEEN_PAIRS or (west, east) in _NOTICED_PAIRS:
         return nullcontext()
     return SlowNotice(f"compiling the game loop for {west} v {east} (first run only, "
-                      f"{COLD_COMPILE_HINT}; later runs load it from the cache)")
+                      f"{COLD_COMPILE_HINT}; later runs load it from the cache)",
+                      on_print=lambda: _NOTICED_PAIRS.add((west, east)))
 
 
 #: what the first game of a pair costs with an empty numba cache (measured, README)

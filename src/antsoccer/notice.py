@@ -36,15 +36,18 @@ class SlowNotice:
     """``with SlowNotice("compiling ..."):`` prints the message on stderr if the block is
     still running after `after` seconds (once); a quick block prints nothing."""
 
-    def __init__(self, message: str, after: float = NOTICE_AFTER_S):
+    def __init__(self, message: str, after: float = NOTICE_AFTER_S, on_print=None):
         self.message = message
         self.after = after
+        self.on_print = on_print
         self.timer: threading.Timer | None = None
         self.printed = False
 
     def _fire(self) -> None:
         self.printed = True
         say(self.message)
+        if self.on_print is not None:
+            self.on_print()
 
     def __enter__(self):
         self.timer = threading.Timer(self.after, self._fire)
@@ -100,7 +103,9 @@ class PlainProgress:
         return text
 
     def _loop(self) -> None:
-        while not self._stop.wait(self.every):
+        wait = min(0.5, self.every)  # the first line soon, saying what the command does
+        while not self._stop.wait(wait):
+            wait = self.every
             for task in list(self.progress.tasks):
                 if task.finished:
                     continue

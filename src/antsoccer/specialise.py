@@ -13,6 +13,10 @@ from __future__ import annotations
 from numba import typeof
 from numba.core import types
 
+from antsoccer import cachelock
+
+cachelock.install()  # workers compiling different pairs at once must not mix cache entries
+
 
 def specialised(kernel, args: tuple, literal_positions: tuple[int, ...]):
     """The entry point of ``kernel`` compiled (or loaded from the cache) for the types of

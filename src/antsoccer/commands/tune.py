@@ -120,6 +120,10 @@ def run(args) -> int:
                           f"{entry['best']:+.3f}  mean {entry['mean']:+.3f}  "
                           f"({entry['evaluated']} evaluated, {entry['seconds']:.1f} s)")
 
+    if not quiet:
+        console.print(f"tune market: {cfg.population} individuals x {cfg.generations} "
+                      f"generations, {n_games} games of {cfg.length_s:g} s per evaluation, on "
+                      f"{workers} worker(s); checkpoint {ckpt}")
     t0 = time.perf_counter()
     with progress:
         result = ga.run(cfg, workers=workers, checkpoint=ckpt, on_generation=on_gen,

@@ -92,13 +92,33 @@ class RayExecutor:
             return
 
 
-def warm_up() -> None:
-    """Compile (or load) the game loop once in the driver before workers start, so that
-    they all load it from the cache instead of compiling it side by side."""
+def warm_pair(spec_dict: dict, opponent: str) -> str:
+    """Compile (or load from the cache) the learner's game loop against `opponent`: a 0.1 s
+    game.  Runs in a worker; returns the opponent."""
     from antsoccer.config import MatchConfig, RulesConfig
     from antsoccer.teams.braitenberg import LearningTeam
 
-    LearningTeam().play("null", seed=0, config=MatchConfig(rules=RulesConfig(length_s=0.1)))
+    spec = UnitSpec.from_dict(spec_dict)
+    LearningTeam(spec.learner_config()).play(
+        opponent, seed=0, side=spec.side, config=MatchConfig(rules=RulesConfig(length_s=0.1)))
+    return opponent
+
+
+def warm_up(executor, units) -> None:
+    """Before any unit starts, have the workers compile the game loop of every pair the
+    units play, each pair in one worker, side by side: on a first run (an empty numba
+    cache) the workers would otherwise all compile the same pair at the same time, stage
+    after stage.  Later every worker loads the pairs from the cache."""
+    pairs = {}
+    for _, _, spec in units:
+        for opponent, _ in spec.stages:
+            pairs.setdefault((opponent, spec.side), spec.to_dict())
+    handles = {executor.submit(warm_pair, spec, opponent) for (opponent, _), spec
+               in pairs.items()}
+    while handles:
+        for handle in executor.wait_any(handles):
+            handles.discard(handle)
+            executor.result(handle)
 
 
 def make_executor(kind: str, workers: int, address: str | None = None):
@@ -116,7 +136,6 @@ def run_units(store: ResultsStore, units: list[tuple[str, int, UnitSpec]], execu
     on_progress(combo, seed, rows) is called after each stored chunk.
     """
     todo = []
-    warm_up()
     for combo, seed, spec in units:
         if store.unit_status(combo, seed) == "done":
             continue
@@ -139,6 +158,8 @@ def run_units(store: ResultsStore, units: list[tuple[str, int, UnitSpec]], execu
             submit(combo, seed, spec, ckpt)
 
     try:
+        if todo:
+            warm_up(executor, todo)
         fill()
         while in_flight:
             for handle in executor.wait_any(set(in_flight)):
