@@ -397,7 +397,7 @@ def test_long_commands_print_progress_lines_when_piped(tmp_path):
 
 TEAM_FILE = '''
 import numpy as np
-from antsoccer.teams import Team
+from antsoccer import Team
 
 
 class Chasers(Team):
@@ -492,3 +492,80 @@ def test_help_texts():
             continue
         assert action.help, action.dest
         assert action.required or "default" in action.help, action.dest
+
+
+# -- compiling once, side by side -------------------------------------------------------
+
+def test_numba_cache_saves_hold_the_index_lock(tmp_path):
+    """A save's read-modify-write of the index happens under an exclusive flock, so two
+    workers saving different game loops at once cannot mix their entries."""
+    import errno
+    import fcntl
+
+    from numba.core.caching import IndexDataCacheFile
+
+    import antsoccer.specialise  # noqa: F401  (installs the lock)
+
+    cache = IndexDataCacheFile(str(tmp_path), "fn-1.py311", ("stamp", 1))
+    seen = []
+    original = IndexDataCacheFile._save_index
+
+    def probe(self, overloads):
+        with open(self._index_path + ".lock", "a") as fh:
+            try:
+                fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                seen.append("free")
+            except OSError as exc:
+                assert exc.errno in (errno.EWOULDBLOCK, errno.EAGAIN)
+                seen.append("held")
+        return original(self, overloads)
+
+    IndexDataCacheFile._save_index = probe
+    try:
+        cache.save(("sig", 1), b"one")
+        cache.save(("sig", 2), b"two")
+    finally:
+        IndexDataCacheFile._save_index = original
+    assert seen == ["held", "held"]
+    assert cache.load(("sig", 1)) == b"one" and cache.load(("sig", 2)) == b"two"
+
+
+class _InlineExecutor:
+    """Runs each task at once in this process, recording what was submitted."""
+
+    workers = 2
+
+    def __init__(self):
+        self.calls = []
+
+    def submit(self, fn, *args):
+        self.calls.append((fn.__name__, args))
+        handle = type("Handle", (), {})()  # hashable, by identity
+        handle.value = fn(*args)
+        return handle
+
+    def wait_any(self, handles):
+        return set(list(handles)[:1])
+
+    @staticmethod
+    def result(handle):
+        return handle.value
+
+    def shutdown(self, cancel=False):
+        pass
+
+
+def test_every_pair_is_warmed_once_before_the_units_start(tmp_path):
+    from antsoccer.experiments.curriculum import UnitSpec
+    from antsoccer.experiments.runner import run_units
+    from antsoccer.experiments.store import ResultsStore
+
+    spec = UnitSpec(stages=(("empty", 1), ("null", 1)), length_s=1.0)
+    units = [("paper", s, spec) for s in range(2)]
+    ex = _InlineExecutor()
+    with ResultsStore(tmp_path / "results.sqlite", {"kind": "t"}) as store:
+        run_units(store, units, ex)
+    names = [n for n, _ in ex.calls]
+    assert names[:2] == ["warm_pair", "warm_pair"] and "warm_pair" not in names[2:]
+    assert sorted(args[1] for n, args in ex.calls if n == "warm_pair") == ["empty", "null"]
+    assert names.count("play_chunk") == 4  # 2 units x 2 games

@@ -39,3 +39,13 @@ def _configure_numba_cache() -> None:
 
 
 _configure_numba_cache()
+
+
+def __getattr__(name: str):
+    """``from antsoccer import Team`` (as the team API's docs write it), imported lazily:
+    the package itself stays quick to import."""
+    if name in ("Team", "TeamView"):
+        from antsoccer.teams import base
+
+        return getattr(base, name)
+    raise AttributeError(f"module 'antsoccer' has no attribute {name!r}")
