@@ -442,10 +442,17 @@ def test_an_installed_package_team_plays_by_name(tmp_path):
     assert any(ln.startswith("runners ") for ln in out.stdout.splitlines())
 
 
-def test_tournament_prints_the_head_to_head_table(capsys):
+def test_tournament_prints_the_head_to_head_table(tmp_path, capsys):
+    csv = tmp_path / "t.csv"
     assert main(["tournament", "null", "gotoball", "basic", "--games", "2", "--length", "10",
-                 "--workers", "1", "--json"]) == 0
+                 "--workers", "2", "--json", "--out", str(csv)]) == 0
     doc = json.loads(capsys.readouterr().out)
+    # played round robin, written in pair order: each ordered pair's seeds 0, 1 in turn
+    rows = [r.split(",") for r in csv.read_text().split()[1:]]
+    pairs = [(a, b) for a in ("null", "gotoball", "basic")
+             for b in ("null", "gotoball", "basic") if a != b]
+    assert [(w, e, int(s)) for w, e, s, *_ in rows] == [(a, b, s) for a, b in pairs
+                                                         for s in (0, 1)]
     assert main(["tournament", "null", "gotoball", "basic", "--games", "2", "--length", "10",
                  "--workers", "1"]) == 0
     text = capsys.readouterr().out

@@ -1,7 +1,7 @@
 """Telling the user what a command is doing while it cannot show results yet.
 
 - :class:`SlowNotice`: a line on stderr when a block (typically numba compiling a game
-  loop on the first run) takes longer than a second; nothing when it is quick.
+  loop on the first run) takes longer than NOTICE_AFTER_S; nothing when it is quick.
 - :class:`PlainProgress`: progress lines on stderr every few seconds when stderr is not a
   terminal (a log file, a pipe, CI), where rich's live bar shows nothing.
 """
@@ -15,8 +15,9 @@ import threading
 
 #: seconds between plain progress lines (ANTSOCCER_PROGRESS_S overrides; tests use it)
 PROGRESS_EVERY_S = 5.0
-#: a block slower than this gets its notice line
-NOTICE_AFTER_S = 1.0
+#: a block slower than this gets its notice line (loading a pair from the cache takes
+#: ~0.2 s; compiling it, a minute)
+NOTICE_AFTER_S = 0.7
 
 
 def say(line: str) -> None:

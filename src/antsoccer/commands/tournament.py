@@ -140,13 +140,19 @@ def run(args) -> int:
     for a, b in itertools.permutations(dict.fromkeys(teams), 2):
         pair_cfg = sized_config(cfg, a, b).to_dict()
         jobs += [(a, b, args.seed + i, pair_cfg) for i in range(args.games)]
-    games = []
     workers = args.workers or default_workers()
+    # play the pairs round robin (every pair's first game, then every pair's second, ...):
+    # on a first run the workers then compile different pairs side by side instead of all
+    # compiling the first pair at once; the results are put back in pair order
+    order = sorted(range(len(jobs)), key=lambda k: (k % args.games, k // args.games))
+    games: list = [None] * len(jobs)
     with progress(not args.json) as bar:
         task = bar.add_task("tournament", total=len(jobs))
         # workers load the user's team files too (a spawned worker inherits nothing)
-        for g in play_many(jobs, workers, load_team_modules, (args.team_module,)):
-            games.append(g)
+        played = play_many([jobs[k] for k in order], workers, load_team_modules,
+                           (args.team_module,))
+        for k, g in zip(order, played):
+            games[k] = g
             bar.advance(task)
     if args.out:
         path = Path(args.out)
