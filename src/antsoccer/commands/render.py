@@ -33,11 +33,11 @@ def add_arguments(p) -> None:
                         "roles), or all")
 
 
-def check_animation_size(rec: Recording, args) -> None:
+def check_animation_size(rec: Recording, args) -> int:
     """An animation keeps every frame in memory until it is written: bound frames x pixels
-    before drawing any (a PNG is one frame)."""
+    before drawing any.  Returns the number of frames (a PNG is one)."""
     if not str(args.out).lower().endswith((".gif", ".mp4")):
-        return
+        return 1
     first = 0 if args.start is None else max(0, int(round(args.start / rec.dt)))
     last = rec.n_ticks - 1 if args.stop is None else int(round(args.stop / rec.dt))
     fps = args.fps or (20 if str(args.out).lower().endswith(".mp4") else 10)
@@ -51,6 +51,7 @@ def check_animation_size(rec: Recording, args) -> None:
             f"(~{nbytes / 2**30:.1f} GiB in memory); the limits are {limits.MAX_FRAMES:,} "
             f"frames and {limits.MAX_ANIMATION_BYTES // 2**30} GiB: lower --fps or --width, "
             "or render a part with --from/--to")
+    return frames
 
 
 def run(args) -> int:
@@ -60,7 +61,11 @@ def run(args) -> int:
     overlays = check_overlays(args.overlays)  # refuse a typo before reading anything
     check_output_file(args.out, "--out", make_folder=True)  # a file of the user's: refused
     rec = Recording.load(args.file)
-    check_animation_size(rec, args)
+    frames = check_animation_size(rec, args)
+    if frames > 1:  # an animation takes a while: say what is going on
+        from antsoccer.notice import say
+
+        say(f"drawing {frames:,} frames {args.width} pixels wide into {args.out}")
     out = export(rec, args.out, args.start, args.stop, width=args.width, fps=args.fps,
                  overlays=overlays)
     print(f"wrote {out}")

@@ -41,6 +41,15 @@ def run(args) -> int:
         raise ConfigError("--decisions and --closed-loop need --teams WEST EAST")
     if args.teams:
         west, east = (get_team(t).name for t in args.teams)
+    from antsoccer.notice import SlowNotice
+
+    # the first run compiles the physics (and the teams): say so if it is slow
+    with SlowNotice(f"replaying {args.log} (the first run compiles the physics, about a "
+                    "minute; later runs load it from the cache)"):
+        return _run(args, west if args.teams else None, east if args.teams else None)
+
+
+def _run(args, west, east) -> int:
     if args.decisions:
         from antsoccer.verify import replay_decisions
 
