@@ -42,18 +42,20 @@ def run(args) -> int:
     if args.teams:
         west, east = (get_team(t).name for t in args.teams)
     from antsoccer.notice import SlowNotice
+    from antsoccer.sim.teambots_log import read_log
 
+    log = read_log(args.log)  # a bad log is refused before the notice below
     # the first run compiles the physics (and the teams): say so if it is slow
     with SlowNotice(f"replaying {args.log} (the first run compiles the physics, about a "
                     "minute; later runs load it from the cache)"):
-        return _run(args, west if args.teams else None, east if args.teams else None)
+        return _run(args, log, west if args.teams else None, east if args.teams else None)
 
 
-def _run(args, west, east) -> int:
+def _run(args, log, west, east) -> int:
     if args.decisions:
         from antsoccer.verify import replay_decisions
 
-        rep = replay_decisions(args.log, args.seed, west, east)
+        rep = replay_decisions(log, args.seed, west, east)
         out = {
             "log": rep.log, "seed": rep.seed, "teams": [west, east],
             "ticks_compared": rep.ticks_compared,
@@ -74,9 +76,9 @@ def _run(args, west, east) -> int:
     if args.closed_loop:
         from antsoccer.verify import replay_closed_loop
 
-        report = replay_closed_loop(args.log, args.seed, west, east)
+        report = replay_closed_loop(log, args.seed, west, east)
     else:
-        report = replay_physics(args.log, args.seed)
+        report = replay_physics(log, args.seed)
     if args.json:
         out = report.to_dict()
         if args.teams:
