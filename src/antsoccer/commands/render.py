@@ -62,11 +62,11 @@ def run(args) -> int:
     check_output_file(args.out, "--out", make_folder=True)  # a file of the user's: refused
     rec = Recording.load(args.file)
     frames = check_animation_size(rec, args)
-    if frames > 1:  # an animation takes a while: say what is going on
-        from antsoccer.notice import say
+    from antsoccer.notice import SlowNotice
 
-        say(f"drawing {frames:,} frames {args.width} pixels wide into {args.out}")
-    out = export(rec, args.out, args.start, args.stop, width=args.width, fps=args.fps,
-                 overlays=overlays)
+    # an animation takes a while: say what is going on (nothing when it is quick)
+    with SlowNotice(f"drawing {frames:,} frame(s) {args.width} pixels wide into {args.out}"):
+        out = export(rec, args.out, args.start, args.stop, width=args.width, fps=args.fps,
+                     overlays=overlays)
     print(f"wrote {out}")
     return 0
