@@ -51,7 +51,7 @@ def config_from(args):
                            opponents=opponents)
 
 
-class _interrupt_report:
+class InterruptReport:
     """Ctrl-C: one line saying what is kept and how to go on, then exit code 130."""
 
     def __init__(self, out: str):
@@ -84,7 +84,7 @@ def run(args) -> int:
     say(f"reproduce: {cfg.seeds} seeds x {len(cfg.opponents)} stages "
         f"({', '.join(cfg.opponents)}) x {cfg.games_per_stage} games of {cfg.length_s:g} s, "
         f"{total:,} games in all on {workers} worker(s), into {out}")
-    with _interrupt_report(out), progress() as bar:
+    with InterruptReport(out), progress() as bar:
         task = bar.add_task(f"reproduce -> {out}", total=total)
         done_units = set()
 

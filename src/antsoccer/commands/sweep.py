@@ -50,7 +50,7 @@ def run(args) -> int:
     opponents = tuple(get_team(o).name for o in limits.names_list(args.opponents, "--opponents"))
     cfg = SweepConfig(params=tuple((n, tuple(v)) for n, v in params), seeds=args.seeds,
                       games_per_stage=args.games, length_s=args.length, opponents=opponents)
-    from antsoccer.commands.reproduce import _interrupt_report
+    from antsoccer.commands.reproduce import InterruptReport
     from antsoccer.fileio import claim_run_dir
     from antsoccer.notice import say
 
@@ -61,7 +61,7 @@ def run(args) -> int:
     say(f"sweep: {len(cfg.combos())} combinations x {cfg.seeds} seeds, stages "
         f"{', '.join(cfg.opponents)} of {cfg.games_per_stage} games: {total:,} games on "
         f"{workers} worker(s), into {args.out}")
-    with _interrupt_report(args.out), progress() as bar:
+    with InterruptReport(args.out), progress() as bar:
         task = bar.add_task(f"sweep {len(cfg.combos())} combinations", total=total)
 
         def on_progress(combo, seed, rows):
