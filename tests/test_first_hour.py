@@ -572,7 +572,21 @@ def test_every_pair_is_warmed_once_before_the_units_start(tmp_path):
     ex = _InlineExecutor()
     with ResultsStore(tmp_path / "results.sqlite", {"kind": "t"}) as store:
         run_units(store, units, ex)
+    # the driver compiled the first pair (and the shared code); the workers the others
     names = [n for n, _ in ex.calls]
-    assert names[:2] == ["warm_pair", "warm_pair"] and "warm_pair" not in names[2:]
-    assert sorted(args[1] for n, args in ex.calls if n == "warm_pair") == ["empty", "null"]
+    assert names[:1] == ["warm_pair"] and "warm_pair" not in names[1:]
+    assert [args[1] for n, args in ex.calls if n == "warm_pair"] == ["null"]
     assert names.count("play_chunk") == 4  # 2 units x 2 games
+
+
+def test_the_driver_compiles_the_shared_code_first(tmp_path, monkeypatch):
+    from antsoccer.experiments import runner
+    from antsoccer.experiments.curriculum import UnitSpec
+
+    order = []
+    monkeypatch.setattr(runner, "warm_pair", lambda spec, opp: order.append(opp) or opp)
+    spec = UnitSpec(stages=(("empty", 1), ("null", 1), ("brian", 1)), length_s=1.0)
+    ex = _InlineExecutor()
+    runner.warm_up(ex, [("paper", 0, spec), ("paper", 1, spec)])
+    assert order[0] == "empty"  # in the driver, before any worker task
+    assert sorted(args[1] for n, args in ex.calls) == ["brian", "null"]

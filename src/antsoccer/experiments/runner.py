@@ -105,16 +105,20 @@ def warm_pair(spec_dict: dict, opponent: str) -> str:
 
 
 def warm_up(executor, units) -> None:
-    """Before any unit starts, have the workers compile the game loop of every pair the
-    units play, each pair in one worker, side by side: on a first run (an empty numba
-    cache) the workers would otherwise all compile the same pair at the same time, stage
-    after stage.  Later every worker loads the pairs from the cache."""
+    """Before any unit starts, compile the game loop of every pair the units play, once
+    each.  The driver compiles the first pair itself, and with it the code every pair
+    shares (physics, sensing, the learner); then the workers compile the other pairs side
+    by side, each pair in one worker.  On a first run (an empty numba cache) the workers
+    would otherwise all compile the same code at the same time, stage after stage.  Later
+    every worker loads the pairs from the cache."""
     pairs = {}
     for _, _, spec in units:
         for opponent, _ in spec.stages:
             pairs.setdefault((opponent, spec.side), spec.to_dict())
-    handles = {executor.submit(warm_pair, spec, opponent) for (opponent, _), spec
-               in pairs.items()}
+    (first, _), first_spec = next(iter(pairs.items()))
+    warm_pair(first_spec, first)
+    handles = {executor.submit(warm_pair, spec, opponent)
+               for (opponent, _), spec in list(pairs.items())[1:]}
     while handles:
         for handle in executor.wait_any(handles):
             handles.discard(handle)
