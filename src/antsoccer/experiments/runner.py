@@ -19,12 +19,19 @@ from antsoccer.experiments.store import ResultsStore
 
 
 class LocalExecutor:
-    """A pool of worker processes on this machine (spawned: nothing inherited by fork)."""
+    """A pool of worker processes on this machine (spawned: nothing inherited by fork).
+
+    The workers end when this process dies, even by SIGKILL, and ignore Ctrl-C (the driver
+    stops them); see :mod:`antsoccer.workers`."""
 
     def __init__(self, workers: int):
+        from antsoccer.workers import pool_initializer
+
         self.workers = max(1, int(workers))
+        init, initargs = pool_initializer()
         self.pool = ProcessPoolExecutor(max_workers=self.workers,
-                                        mp_context=mp.get_context("spawn"))
+                                        mp_context=mp.get_context("spawn"),
+                                        initializer=init, initargs=initargs)
 
     def submit(self, fn, *args):
         return self.pool.submit(fn, *args)
@@ -38,7 +45,12 @@ class LocalExecutor:
         return handle.result()
 
     def shutdown(self, cancel: bool = False) -> None:
-        self.pool.shutdown(wait=not cancel, cancel_futures=cancel)
+        if cancel:  # interrupted: what the workers are computing is not kept
+            from antsoccer.workers import stop_pool
+
+            stop_pool(self.pool)
+        else:
+            self.pool.shutdown()
 
 
 class RayExecutor:
@@ -80,14 +92,38 @@ class RayExecutor:
             return
 
 
-def warm_up() -> None:
-    """Compile (or load) the game loop once in the driver before workers start, so that
-    they all load it from the cache instead of compiling it side by side."""
+def warm_pair(spec_dict: dict, opponent: str) -> str:
+    """Compile (or load from the cache) the learner's game loop against `opponent`: a 0.1 s
+    game.  Runs in a worker; returns the opponent."""
     from antsoccer.config import MatchConfig, RulesConfig
     from antsoccer.teams.braitenberg import LearningTeam
     from antsoccer.training import play_game
 
-    play_game(LearningTeam(), "null", seed=0, config=MatchConfig(rules=RulesConfig(length_s=0.1)))
+    spec = UnitSpec.from_dict(spec_dict)
+    play_game(LearningTeam(spec.learner_config()), opponent, seed=0, side=spec.side,
+              config=MatchConfig(rules=RulesConfig(length_s=0.1)))
+    return opponent
+
+
+def warm_up(executor, units) -> None:
+    """Before any unit starts, compile the game loop of every pair the units play, once
+    each.  The driver compiles the first pair itself, and with it the code every pair
+    shares (physics, sensing, the learner); then the workers compile the other pairs side
+    by side, each pair in one worker.  On a first run (an empty numba cache) the workers
+    would otherwise all compile the same code at the same time, stage after stage.  Later
+    every worker loads the pairs from the cache."""
+    pairs = {}
+    for _, _, spec in units:
+        for opponent, _ in spec.stages:
+            pairs.setdefault((opponent, spec.side), spec.to_dict())
+    (first, _), first_spec = next(iter(pairs.items()))
+    warm_pair(first_spec, first)
+    handles = {executor.submit(warm_pair, spec, opponent)
+               for (opponent, _), spec in list(pairs.items())[1:]}
+    while handles:
+        for handle in executor.wait_any(handles):
+            handles.discard(handle)
+            executor.result(handle)
 
 
 def make_executor(kind: str, workers: int, address: str | None = None):
@@ -105,7 +141,6 @@ def run_units(store: ResultsStore, units: list[tuple[str, int, UnitSpec]], execu
     on_progress(combo, seed, rows) is called after each stored chunk.
     """
     todo = []
-    warm_up()
     for combo, seed, spec in units:
         if store.unit_status(combo, seed) == "done":
             continue
@@ -141,6 +176,8 @@ def run_units(store: ResultsStore, units: list[tuple[str, int, UnitSpec]], execu
             submit(combo, seed, spec, ckpt)
 
     try:
+        if todo:
+            warm_up(executor, todo)
         fill()
         if queue and not in_flight:
             raise AntsoccerError(f"units waiting for a table no unit makes: {queue[0][:2]}")
