@@ -92,3 +92,28 @@ def test_paper_preset_is_one_param_away():
     assert cfg.delayed_reward_mode == "per_robot" and cfg.step_size == "constant"
     with pytest.raises(Exception, match="unknown preset"):
         LearnerConfig().with_params(["preset=nope"])
+
+
+def _frozen_score_rate(team_table, config, seeds) -> float:
+    from antsoccer.learning.score import score_rate
+
+    frozen = LearningTeam(config.with_(exploration_k=0.0), team_table, freeze=True)
+    games = [play_game(frozen, "brian", seed=s) for s in seeds]
+    return float(np.mean([score_rate(g.west_goals, g.east_goals) for g in games]))
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_learning_works_against_brian_team(seed):
+    """A short curriculum (60 games on the empty field, 60 against NullTeam, 120 against
+    BrianTeam, learning online), then the table frozen and greedy against BrianTeam on 20
+    games of seeds never used in training, beside the uniform table on the same games
+    (about -3.4: it mostly supports and passes)."""
+    cfg = LearnerConfig()
+    team = LearningTeam(cfg)
+    for i, (opponent, n) in enumerate((("empty", 60), ("null", 60), ("brian", 120))):
+        for g in range(n):
+            play_game(team, opponent, seed=seed * 100_000 + i * 1000 + g)
+    evaluation = range(800_000, 800_020)
+    learned = _frozen_score_rate(team.table.copy(), cfg, evaluation)
+    uniform = _frozen_score_rate(np.zeros_like(team.table), cfg, evaluation)
+    assert learned > uniform + 2.0, (learned, uniform)

@@ -16,7 +16,7 @@ Reads top to bottom:
    number of games against the same opponent, seeds ``seed, seed + 1, ...``, learning
    online as in the paper.
 3. Both are then evaluated frozen on ``--eval-games`` new seeds (PPO deterministic; the
-   tabular team deciding as the built-in does, its exploration schedule included), beside
+   tabular team greedy: K = 0, no exploration), beside
    a fixed reference policy without learning: every field player attacks.
 4. Writes ``config.json``, ``results.json`` (every game's score), ``scorerate.png``
    (score-rate curves, one plot), ``table.md`` and the PPO model ``ppo.zip`` into
@@ -215,17 +215,19 @@ def train_tabular(cfg: BaselineConfig):
 
 
 def eval_tabular(team, cfg: BaselineConfig, forced_action: int = -1):
-    """The table frozen (deciding as the built-in team does, exploration schedule included),
-    or with ``forced_action >= 0`` the fixed policy "every field player runs that action".
+    """The table frozen and greedy (K = 0: no exploration, as PPO is evaluated
+    deterministically), or with ``forced_action >= 0`` the fixed policy "every field player
+    runs that action".
 
     Returns ([(seed, own, opp), ...], share of each macro action among the decisions)."""
     from antsoccer.teams.braitenberg import LearningTeam
     from antsoccer.training import play_game
 
+    greedy = team.config.with_(exploration_k=0.0)
     if forced_action >= 0:
-        frozen = LearningTeam(team.config.with_(forced_action=forced_action), freeze=True)
+        frozen = LearningTeam(greedy.with_(forced_action=forced_action), freeze=True)
     else:
-        frozen = LearningTeam(team.config, team.table.copy(), freeze=True)
+        frozen = LearningTeam(greedy, team.table.copy(), freeze=True)
     out = []
     counts = np.zeros(len(ACTION_NAMES))
     for s in range(cfg.eval_seed, cfg.eval_seed + cfg.eval_games):

@@ -47,46 +47,87 @@ class Variant:
     why: str
 
 
-PAPER = {"immediate_reward_mode": "own_touch", "delayed_reward_mode": "per_robot",
-         "redecide_on_state_change": True, "alpha": 0.05, "exploration_k": 0.7,
-         "exploration_tau_s": 10.0, "delayed_reward": 10.0}
+#: the learning values of the first implementation (issue 5), the study's starting point;
+#: every variant is this plus its changes, so no later change of the defaults moves it
+STUDY_BASE = {"immediate_reward_mode": "own_touch", "delayed_reward_mode": "per_robot",
+              "redecide_on_state_change": True, "redecide_after_kick": True, "alpha": 0.05,
+              "exploration_k": 0.7, "exploration_tau_s": 10.0, "delayed_reward": 10.0,
+              "step_size": "constant", "initial_q": 0.0, "action_gap": 0.0}
+PAPER = {k: STUDY_BASE[k] for k in ("immediate_reward_mode", "delayed_reward_mode",
+                                    "redecide_on_state_change", "alpha", "exploration_k",
+                                    "exploration_tau_s", "delayed_reward")}
+_P = {**PAPER, "redecide_on_state_change": False}
+_PR = {**_P, "immediate_reward_mode": "progress"}
+_A = {**_PR, "alpha": 0.01}
+_K = {**_A, "exploration_k": 0.6}
+_O = {**_K, "delayed_reward_mode": "once"}
+_C = {**_O, "step_size": "counted"}
+_T3 = {**_C, "exploration_tau_s": 3.0}
+DEFAULT = {**_T3, "delayed_reward_mode": "target"}
 
-#: cumulative steps from the first implementation to the defaults, then single departures
+#: (group, variant): "path" -- the cumulative steps from the first implementation to the
+#: defaults; "back" -- the defaults with one departure set back to the paper's (spec's)
+#: value; "tried" -- changes measured and not adopted
 VARIANTS = (
-    Variant("v0_first", dict(PAPER), "the first implementation (issue 5's defaults)"),
-    Variant("v1_interval", {**PAPER, "redecide_on_state_change": False},
-            "decide on a fixed 1 s interval (and after a kick, a goal), not on every state "
-            "change"),
-    Variant("v2_progress", {**PAPER, "redecide_on_state_change": False,
-                            "immediate_reward_mode": "progress"},
-            "+ immediate reward = the ball's progress to their goal (+I/0/-I), no touch terms"),
-    Variant("v3_alpha", {**PAPER, "redecide_on_state_change": False,
-                         "immediate_reward_mode": "progress", "alpha": 0.01},
-            "+ alpha 0.01 (four robots update one shared table)"),
-    Variant("v4_k", {**PAPER, "redecide_on_state_change": False,
-                     "immediate_reward_mode": "progress", "alpha": 0.01, "exploration_k": 0.6},
-            "+ K = 0.6"),
-    Variant("v5_once", {**PAPER, "redecide_on_state_change": False,
-                        "immediate_reward_mode": "progress", "alpha": 0.01,
-                        "exploration_k": 0.6, "delayed_reward_mode": "once"},
-            "+ a goal's delayed reward reaches each shared entry once"),
+    Variant("v0_first", dict(PAPER), "the first implementation (issue 5's defaults: own-touch "
+            "reward, decide on every state change, alpha 0.05)"),
+    Variant("v1_interval", _P, "+ decide on a fixed 1 s interval (and after a kick or a goal), "
+            "not on every state change"),
+    Variant("v2_progress", _PR, "+ immediate reward: the ball's progress towards their goal "
+            "(+I/0/-I), no touch terms"),
+    Variant("v3_alpha", _A, "+ alpha 0.01 (four robots update one shared table)"),
+    Variant("v4_k", _K, "+ K = 0.6"),
+    Variant("v5_once", _O, "+ a goal's delayed reward reaches each shared entry once"),
+    Variant("x_counted", _C, "+ count-based step size max(alpha, 1/n)"),
+    Variant("c_tau3", _T3, "+ exploration decays 3x faster (tau 3 s)"),
+    Variant("C_t", DEFAULT, "+ the goal's reward bounded: a step alpha/k towards +-D "
+            "(**the defaults**)"),
+    # the defaults with one departure undone
+    Variant("L_paper", {**PAPER, "immediate_reward_mode": "team_touch", "alpha": 0.1},
+            "the paper as written, spec's values (`--param preset=paper`)"),
+    Variant("L_change", {**DEFAULT, "redecide_on_state_change": True},
+            "defaults, but decide again on every state change"),
+    Variant("L_touch", {**DEFAULT, "immediate_reward_mode": "team_touch"},
+            "defaults, but the spec's immediate reward (team touches count)"),
+    Variant("L_own", {**DEFAULT, "immediate_reward_mode": "own_touch"},
+            "defaults, but the first implementation's own-touch reward"),
+    Variant("L_alpha", {**DEFAULT, "alpha": 0.1}, "defaults, but alpha 0.1 (spec)"),
+    Variant("L_K", {**DEFAULT, "exploration_k": 0.7}, "defaults, but K = 0.7"),
+    Variant("L_tau", {**DEFAULT, "exploration_tau_s": 10.0},
+            "defaults, but tau 10 s (spec)"),
+    Variant("L_delayed", {**DEFAULT, "delayed_reward_mode": "per_robot"},
+            "defaults, but the goal's reward added to each robot's history (spec)"),
+    Variant("L_step", {**DEFAULT, "step_size": "constant"},
+            "defaults, but a constant step size"),
+    # tried, not adopted
+    Variant("x_d0", {**_O, "delayed_reward": 0.0}, "v5 with no goal reward (D = 0)"),
+    Variant("x_tau3", {**_O, "exploration_tau_s": 3.0}, "v5 with tau 3 s (no counted step)"),
+    Variant("x_alpha005", {**_O, "alpha": 0.005}, "v5 with alpha 0.005"),
+    Variant("t_target", {**_O, "delayed_reward_mode": "target"},
+            "v5 with the bounded goal reward (no counted step, tau 10 s)"),
+    Variant("t_terminal", {**_O, "delayed_reward_mode": "terminal"},
+            "v5 with the goal as the TD reward of each robot's last action (traces carry it)"),
+    Variant("t_target_counted", {**_C, "delayed_reward_mode": "target"},
+            "defaults with tau 10 s (before the tau change)"),
+    Variant("C_D3", {**_T3, "delayed_reward": 3.0}, "defaults' predecessor with D = 3"),
+    Variant("C_D1", {**_T3, "delayed_reward": 1.0}, "defaults' predecessor with D = 1"),
+    Variant("C_HS3", {**_T3, "history_size": 3}, "defaults' predecessor with HS = 3"),
+    Variant("C_lin", {**_T3, "immediate_reward_mode": "progress_linear"},
+            "defaults' predecessor with I per metre of progress (potential-based shaping)"),
+    Variant("C_g7", {**_T3, "gamma": 0.7}, "defaults' predecessor with gamma 0.7"),
+    Variant("Ct_D20", {**DEFAULT, "delayed_reward": 20.0}, "defaults with D = 20"),
+    Variant("Ct_nokick", {**DEFAULT, "redecide_after_kick": False},
+            "defaults, but a kicking action runs on after the kick"),
+    Variant("I_ownprog", {**DEFAULT, "immediate_reward_mode": "own_progress"},
+            "defaults, progress rewarded only to robots that touched the ball (per-robot "
+            "credit)"),
+    Variant("I_lam0", {**DEFAULT, "lam": 0.0}, "defaults with lambda 0 (no traces)"),
+    Variant("G5", {**DEFAULT, "action_gap": 0.5}, "defaults with advantage learning, "
+            "kappa 0.5"),
+    Variant("G9", {**DEFAULT, "action_gap": 0.9}, "defaults with advantage learning, "
+            "kappa 0.9"),
 )
-
-BASE5 = {**PAPER, "redecide_on_state_change": False, "immediate_reward_mode": "progress",
-         "alpha": 0.01, "exploration_k": 0.6, "delayed_reward_mode": "once"}
-VARIANTS += (
-    Variant("x_d0", {**BASE5, "delayed_reward": 0.0}, "v5 + no goal reward (D = 0)"),
-    Variant("x_tau3", {**BASE5, "exploration_tau_s": 3.0}, "v5 + exploration decays 3x faster "
-            "(tau 3 s)"),
-    Variant("x_alpha005", {**BASE5, "alpha": 0.005}, "v5 + alpha 0.005"),
-    Variant("x_linear", {**BASE5, "immediate_reward_mode": "progress_linear"},
-            "v5 + reward I per metre of progress"),
-    Variant("x_opt3", {**BASE5, "initial_q": 3.0}, "v5 + optimistic initial Q = 3"),
-    Variant("x_ownprog", {**BASE5, "immediate_reward_mode": "own_progress"},
-            "v5 + progress rewarded only to robots that touched the ball"),
-    Variant("x_counted", {**BASE5, "step_size": "counted"},
-            "v5 + count-based step size max(alpha, 1/n)"),
-)
+GROUPS = {"path": VARIANTS[:9], "back": VARIANTS[8:18], "tried": VARIANTS[18:]}
 
 
 def parse_variant(text: str) -> Variant:
@@ -107,7 +148,7 @@ def parse_variant(text: str) -> Variant:
 def _config(changes: dict):
     from antsoccer.learning.config import LearnerConfig
 
-    return LearnerConfig().with_(**changes)
+    return LearnerConfig().with_(**{**STUDY_BASE, **changes})
 
 
 def _play(team, opponent: str, seed: int, match: MatchConfig):
@@ -148,7 +189,8 @@ def fixed_policy(action: int | None) -> list:
     from antsoccer.teams.braitenberg import LearningTeam
 
     match = MatchConfig(rules=RulesConfig(length_s=120.0))
-    cfg = _config({"exploration_k": 0.0, "forced_action": -1 if action is None else action})
+    cfg = _config({**DEFAULT, "exploration_k": 0.0,
+                   "forced_action": -1 if action is None else action})
     team = LearningTeam(cfg, freeze=True)
     return [_play(team, "brian", s, match) for s in EVAL_SEEDS]
 
@@ -160,7 +202,7 @@ def closest_policy(actions: tuple) -> tuple[str, list]:
     from antsoccer.learning.state import decode
     from antsoccer.teams.braitenberg import LearningTeam
 
-    cfg = _config({"exploration_k": 0.0})
+    cfg = _config({**DEFAULT, "exploration_k": 0.0})
     q = np.zeros((cfg.n_states, 5))
     for s in range(cfg.n_states):
         q[s, actions[decode(s)[1]]] = 1.0
@@ -264,21 +306,103 @@ def fmt(t) -> str:
 
 
 def table_markdown(out: Path, variants, seeds: int) -> str:
-    lines = ["| variant | change | empty: goals for, last 30 | BrianTeam: first 30 → last 30 "
-             "(seeds improved) | frozen vs BrianTeam, 50 new games (min seed) | MarketTeam: "
-             "goals against first 30 → last 30 |",
+    """One row per variant with stored units: the issue's goals, with intervals."""
+    lines = ["| variant | change | empty field: goals for, last 30 | BrianTeam online: first "
+             "30 → last 30 (seeds better) | frozen vs BrianTeam, 50 new games (worst seed) | "
+             "MarketTeam: goals against, first 30 → last 30 (ratio) |",
              "|---|---|---|---|---|---|"]
     for v in variants:
         units = load_units(out, v.name, seeds)
         if not units:
             continue
         s = summarise(units)
+        n = "" if s["seeds"] == seeds else f" ({s['seeds']} seeds)"
         lines.append(
-            f"| `{v.name}` | {v.why} | {fmt(s['empty_last_for'])} | {s['brian_first'][0]:+.2f}"
-            f" → {fmt(s['brian_last'])} ({s['brian_improved']}/{s['seeds']}) | "
-            f"{fmt(s['eval'])} ({s['eval_min']:+.2f}) | {s['market_first_against'][0]:.2f} → "
-            f"{s['market_last_against'][0]:.2f} (ratio {fmt(s['market_ratio'])}) |")
+            f"| `{v.name}`{n} | {v.why} | {fmt(s['empty_last_for'])} | "
+            f"{s['brian_first'][0]:+.2f} → {fmt(s['brian_last'])} "
+            f"({s['brian_improved']}/{s['seeds']}) | {fmt(s['eval'])} ({s['eval_min']:+.2f}) | "
+            f"{s['market_first_against'][0]:.2f} → {s['market_last_against'][0]:.2f} "
+            f"({fmt(s['market_ratio'])}) |")
     return "\n".join(lines)
+
+
+def _policy_rows(results: dict) -> list[tuple[str, float, float, float]]:
+    rows = []
+    for name, games in results.items():
+        g = np.asarray(games, dtype=np.float64)
+        rows.append((name, float(score_rate(g[:, 0], g[:, 1]).mean()), float(g[:, 0].mean()),
+                     float(g[:, 1].mean())))
+    return sorted(rows, key=lambda r: -r[1])
+
+
+def fixed_markdown(out: Path) -> str:
+    """The ceiling and the floor: fixed policies on the evaluation games."""
+    lines = []
+    fp, pp = out / "fixed.json", out / "closest_policies.json"
+    if fp.exists():
+        lines += ["| every field player always ... | score-rate | goals for | goals against |",
+                  "|---|---|---|---|"]
+        for name, sr, gf, ga in _policy_rows(json.loads(fp.read_text())):
+            label = "the uniform table (ties at random)" if name == "None" else name
+            lines.append(f"| {label} | {sr:+.2f} | {gf:.2f} | {ga:.2f} |")
+    if pp.exists():
+        rows = _policy_rows(json.loads(pp.read_text()))
+        lines += ["", "| action when (I, a teammate, an opponent) is closest | score-rate | "
+                  "goals for | goals against |", "|---|---|---|---|"]
+        for name, sr, gf, ga in rows[:6] + [("...", np.nan, np.nan, np.nan)] + rows[-3:]:
+            if name == "...":
+                lines.append("| ... | | | |")
+                continue
+            words = ", ".join({"A": "attack", "S": "support", "D": "defend"}[c] for c in name)
+            lines.append(f"| {words} | {sr:+.2f} | {gf:.2f} | {ga:.2f} |")
+    return "\n".join(lines)
+
+
+def goals_markdown(out: Path, seeds: int) -> str:
+    """The issue's four goals for the defaults, each with its interval and a verdict that
+    says yes only where the interval resolves it."""
+    units = load_units(out, "C_t", seeds)
+    if not units:
+        return "(no units of the defaults stored)"
+    s = summarise(units)
+    m = [unit_metrics(u) for u in units]
+
+    def verdict(ok_lo: bool, ok_hi: bool) -> str:
+        return "**yes**" if ok_lo else ("no" if not ok_hi else "not resolved")
+
+    e, b, f, r = s["empty_last_for"], s["brian_last"], s["eval"], s["market_ratio"]
+    every = all(x["brian"]["last_sr"] > x["brian"]["first_sr"] for x in m)
+    pos = all(x["eval_sr"] > 0 for x in m)
+    return "\n".join([
+        "| goal | measured (95 % bootstrap interval over seeds) | met |", "|---|---|---|",
+        f"| empty field: >= 10 goals per game over the last 30 | {fmt(e)} | "
+        f"{verdict(e[1] >= 10, e[2] >= 10)} |",
+        f"| BrianTeam stage: last 30 better than first 30 on every seed | "
+        f"{s['brian_improved']}/{s['seeds']} seeds | {'**yes**' if every else 'no'} |",
+        f"| BrianTeam stage: mean online score-rate of the last 30 > +1.0 | {fmt(b)} | "
+        f"{verdict(b[1] > 1.0, b[2] > 1.0)} |",
+        f"| frozen greedy vs BrianTeam, 50 new games: mean >= +2.5 | {fmt(f)} | "
+        f"{verdict(f[1] >= 2.5, f[2] >= 2.5)} |",
+        f"| ... and positive on every training seed | worst seed {s['eval_min']:+.2f} | "
+        f"{'**yes**' if pos else 'no'} |",
+        f"| MarketTeam stage: goals against, last 30 <= half of first 30 | ratio {fmt(r)} | "
+        f"{verdict(r[2] <= 0.5, r[1] <= 0.5)} |"])
+
+
+def write_doc(path: Path, out: Path, seeds: int) -> None:
+    """Rewrite the generated blocks of docs/learning.md (between ``<!-- study:NAME -->``
+    and ``<!-- /study:NAME -->``) from the stored units; the prose around them stays."""
+    blocks = {"goals": goals_markdown(out, seeds), "fixed": fixed_markdown(out),
+              **{g: table_markdown(out, vs, seeds) for g, vs in GROUPS.items()}}
+    text = path.read_text()
+    for name, body in blocks.items():
+        begin, end = f"<!-- study:{name} -->", f"<!-- /study:{name} -->"
+        if begin not in text:
+            continue
+        head, rest = text.split(begin, 1)
+        _, tail = rest.split(end, 1)
+        text = f"{head}{begin}\n{body}\n{end}{tail}"
+    path.write_text(text)
 
 
 def main(argv=None) -> int:
@@ -286,11 +410,14 @@ def main(argv=None) -> int:
                                  description=__doc__.split("\n\n")[0])
     ap.add_argument("--seeds", type=int, default=8, help="training seeds 0..N-1 (default 8)")
     ap.add_argument("--out", default="runs/ablation", help="unit files go here")
-    ap.add_argument("--only", nargs="*", help="variant names to run (default: all)")
+    ap.add_argument("--only", nargs="*", help="variant names to run (default: all; none: "
+                    "only the --variant ones)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--fixed", action="store_true", help="also the fixed-policy ceiling")
     ap.add_argument("--variant", action="append", default=[], metavar="NAME:BASE:K=V,...",
                     help="an extra variant: BASE's changes plus these")
+    ap.add_argument("--doc", help="rewrite the generated tables of this file "
+                    "(docs/learning.md) from the stored units")
     a = ap.parse_args(argv)
     out = Path(a.out)
     (out / "units").mkdir(parents=True, exist_ok=True)
@@ -319,6 +446,8 @@ def main(argv=None) -> int:
             with get_context("spawn").Pool(a.workers) as pool:
                 pp.write_text(json.dumps(dict(pool.map(closest_policy, grid))))
     print(table_markdown(out, variants, a.seeds))
+    if a.doc:
+        write_doc(Path(a.doc), out, a.seeds)
     return 0
 
 

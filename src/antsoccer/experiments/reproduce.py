@@ -210,7 +210,7 @@ def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, exec
         L.append("## The learning goals (issue 11)\n")
         if any(c.key.startswith("c") and c.measured for c in goals):
             L.append(f"(c) plays the table each seed had at the end of the BrianTeam stage, "
-                     f"frozen (no learning) and greedy (K = 0{_kickoff_note()}), "
+                     f"frozen (no learning) and greedy (K = 0: no exploration), "
                      f"against BrianTeam on the {cfg.eval_games} evaluation "
                      f"seeds {EVAL_SEED_OFFSET} + i, i < {cfg.eval_games}, which no training "
                      "game uses; its games are the store's unit "
@@ -300,16 +300,6 @@ def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, exec
                  "learner's table at every tick: `antsoccer view RUN_DIR` lists and plays "
                  "them with the learner's state, action and table overlays.\n")
     return "\n".join(L) + "\n"
-
-
-def _kickoff_note() -> str:
-    """What K = 0 means with the learner's schedule today (epsilon = K ** (t / tau) is 1 at
-    t = 0, as 0 ** 0 = 1: then the kick-off decisions are random)."""
-    from antsoccer.learning.qlambda import epsilon_at
-
-    eps0 = float(epsilon_at(0.0, 0.0, 10.0))
-    return (f"; the learner's epsilon at t = 0 is still {eps0:g}, so the kick-off decisions "
-            "are random" if eps0 > 0 else "")
 
 
 def fmt2(x: float) -> str:
