@@ -63,19 +63,22 @@ def measure_case(west: str, east: str, min_seconds: float = 1.0, length_s: float
     }
 
 
-def measure_reference(ticks: int = 400) -> dict:
-    """The pure-Python reference world stepping the GoToBall mirror (the in-process baseline)."""
+def measure_reference(ticks: int = 400, clock=time.perf_counter) -> dict:
+    """The pure-Python reference world stepping the GoToBall mirror (the in-process baseline).
+
+    `clock` is the timer (wall time by default; the breakdown uses this thread's CPU time)."""
     from antsoccer.sim.reference import ReferenceWorld, atan2
 
     world = ReferenceWorld(MatchConfig(), seed=0)
-    start = time.perf_counter()
+    start = clock()
     for _ in range(ticks):
         b = world.ball.pos
         headings = [atan2(b.y - r.pos.y, b.x - r.pos.x) for r in world.robots]
         kicks = [world.can_kick(r) for r in world.robots]
         world.step(headings, [1.0] * len(world.robots), kicks)
-    wall = time.perf_counter() - start
-    return {"ticks": ticks, "sim_seconds_per_wall_second": ticks * world.dt / wall}
+    wall = clock() - start
+    return {"ticks": ticks, "sim_seconds_per_wall_second": ticks * world.dt / wall,
+            "us_per_tick": wall * 1e6 / ticks}
 
 
 _STARTUP = (
@@ -93,7 +96,31 @@ def measure_startup(cache_dir: str) -> float:
     return float(out.stdout.strip().splitlines()[-1])
 
 
-def run_bench(min_seconds: float = 1.0, startup: bool = True, progress=None) -> dict:
+def run_breakdown(progress=None, repeats: int = 5) -> dict:
+    """:func:`antsoccer.breakdown.measure_breakdown` of every bench case (plus a mirror
+    game of each team that plays in none), with the reference's cost per tick on the
+    same clock (this thread's CPU time) and every part's ratio to it."""
+    from antsoccer.breakdown import breakdown_cases, measure_breakdown, team_costs
+
+    ref = measure_reference(clock=time.thread_time)
+    ref_us = ref["us_per_tick"]
+    rows = []
+    for west, east in breakdown_cases(available_cases()):
+        if progress:
+            progress(f"breakdown {west} vs {east}")
+        row = measure_breakdown(west, east, repeats=repeats)
+        for part in ("game_us_per_tick", "physics_us_per_tick"):
+            row[part.replace("_us_per_tick", "_x_reference")] = ref_us / row[part]
+        rows.append(row)
+    teams = team_costs(rows)
+    for t in teams:
+        t["x_reference"] = ref_us / t["us_per_team_tick"] if t["us_per_team_tick"] else None
+    return {"clock": "thread CPU time", "reference_us_per_tick": ref_us, "cases": rows,
+            "teams": teams}
+
+
+def run_bench(min_seconds: float = 1.0, startup: bool = True, progress=None,
+              breakdown: bool = False) -> dict:
     result = {"cases": [], "reference": None, "cold_start_s": None, "warm_start_s": None}
     if startup:
         with tempfile.TemporaryDirectory(prefix="antsoccer-numba-") as cache:
@@ -115,4 +142,6 @@ def run_bench(min_seconds: float = 1.0, startup: bool = True, progress=None) -> 
         original = ORIGINAL_SPEED.get((west, east))
         case["original_java_sim_seconds_per_wall_second"] = original
         result["cases"].append(case)
+    if breakdown:
+        result["breakdown"] = run_breakdown(progress)
     return result

@@ -16,6 +16,8 @@ def add_arguments(p) -> None:
                    help="minimum wall time per case (default 1)")
     p.add_argument("--no-startup", action="store_true",
                    help="skip the cold/warm start measurements (fresh processes)")
+    p.add_argument("--breakdown", action="store_true",
+                   help="also time the physics and each team's decision apart (us per tick)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
 
 
@@ -28,7 +30,8 @@ def run(args) -> int:
         if not args.json:
             print(f"  measuring {msg} ...", file=sys.stderr)
 
-    result = run_bench(args.seconds, startup=not args.no_startup, progress=note)
+    result = run_bench(args.seconds, startup=not args.no_startup, progress=note,
+                       breakdown=args.breakdown)
     result["machine"] = {"python": platform.python_version(), "cpu": platform.processor()
                          or platform.machine()}
     if args.json:
@@ -48,4 +51,31 @@ def run(args) -> int:
               f"warm start (numba cache): {result['warm_start_s']:.2f} s")
     print("'x original': against the original Java TeamBots on this machine, as reported "
           "(GoToBall mirror ~2,000, BrianTeam vs SchemaDemo ~650 sim s / wall s)")
+    if "breakdown" in result:
+        print_breakdown(result["breakdown"])
     return 0
+
+
+def print_breakdown(bd: dict) -> None:
+    """The breakdown as two tables: per game, and each team's dearest decision."""
+    ref = bd["reference_us_per_tick"]
+    print()
+    print(f"breakdown (us per tick, {bd['clock']}; one recorded two-minute game each; "
+          f"reference (pure Python) {ref:,.0f} us per tick)")
+    print(f"{'case':<24}{'game':>8}{'physics':>9}{'west':>8}{'east':>8}{'rest':>7}"
+          f"{'game x ref':>12}{'phys x ref':>12}")
+    for r in bd["cases"]:
+        print(f"{r['west'] + ' vs ' + r['east']:<24}{r['game_us_per_tick']:>8.2f}"
+              f"{r['physics_us_per_tick']:>9.2f}{r['west_us_per_team_tick']:>8.2f}"
+              f"{r['east_us_per_team_tick']:>8.2f}{r['rest_us_per_tick']:>7.2f}"
+              f"{r['game_x_reference']:>12,.0f}{r['physics_x_reference']:>12,.0f}")
+    print("west / east: that team's decision, us per team-tick (all its robots, one tick); "
+          "rest: the loop itself")
+    bad = [r for r in bd["cases"] if r["mismatches"]]
+    for r in bad:
+        print(f"warning: {r['west']} vs {r['east']}: {r['mismatches']} replayed decisions "
+              "differ from the game's (their timing is not the game's)")
+    print(f"{'team':<14}{'us per team-tick':>18}{'x reference':>13}  dearest in")
+    for t in bd["teams"]:
+        x = f"{t['x_reference']:,.0f}" if t["x_reference"] else "-"
+        print(f"{t['team']:<14}{t['us_per_team_tick']:>18.2f}{x:>13}  {t['case']}")
