@@ -20,7 +20,8 @@ def add_arguments(p) -> None:
                    help="a learner parameter and its values (K, HS, GD, I, D, alpha, ...); "
                         "repeat for several")
     p.add_argument("--seeds", type=positive_int, default=2, help="seeds per combination")
-    p.add_argument("--games", type=positive_int, default=50, help="games per stage")
+    p.add_argument("--games", type=positive_int, default=300,
+                   help="games per stage (default 300, the paper's)")
     p.add_argument("--length", type=positive_float, default=120.0, metavar="SECONDS")
     p.add_argument("--opponents", default="empty,null,brian",
                    help="the stages, comma separated (default: the paper's three teams)")

@@ -42,7 +42,7 @@ def parse_param(text: str) -> tuple[str, list[str]]:
 class SweepConfig:
     params: tuple  #: ((name, (values...)), ...)
     seeds: int = 2
-    games_per_stage: int = 50
+    games_per_stage: int = 300  #: the paper's 300 games per stage
     length_s: float = 120.0
     opponents: tuple = ("empty", "null", "brian")
 
