@@ -37,3 +37,40 @@ def test_one_entry_per_pair_and_argument_types():
     g = Game("null", "gotoball", 1, cfg)
     pairs = [key[3:5] for key in match.game_loop.entries]
     assert pairs.count((g._team_id(0), g._team_id(1))) == 1
+
+
+def test_type_keys_tell_apart_what_numba_types_tell_apart():
+    from numba import typeof
+
+    from antsoccer.specialise import type_key
+
+    a = np.zeros((3, 4))
+    variants = [a, a.astype(np.float32), np.asfortranarray(a), a[:, ::2], a[0],
+                a.astype(np.int64)]
+    ro = np.zeros((3, 4))
+    ro.flags.writeable = False
+    variants.append(ro)
+    keys = [type_key(v) for v in variants]
+    assert len(set(keys)) == len(keys)
+    assert len({typeof(v) for v in variants}) == len(variants)
+    assert type_key(np.ones((3, 4))) == type_key(a)
+    assert type_key(a[1]) == type_key(np.zeros(4)) and typeof(a[1]) == typeof(np.zeros(4))
+    g1, g2 = Game("brian", "schema", 1), Game("market", "aik", 2)
+    assert type_key(g1.st) == type_key(g2.st) and type_key(g1.ph) == type_key(g2.ph)
+    assert type_key((1, 2.0)) != type_key((1.0, 2))
+
+
+def test_a_second_game_reuses_the_entry_without_retyping(monkeypatch):
+    cfg = MatchConfig(rules=RulesConfig(length_s=2.0))
+    Game("basic", "null", 1, cfg).run()
+    n = len(match.game_loop.entries)
+    import antsoccer.specialise as sp
+
+    def no_typeof(*a):
+        raise AssertionError("typeof called for a known argument layout")
+
+    monkeypatch.setattr(sp, "typeof", no_typeof)
+    r1 = Game("basic", "null", 2, cfg).run()
+    assert len(match.game_loop.entries) == n
+    monkeypatch.undo()
+    assert r1.west_goals >= 0

@@ -10,6 +10,7 @@ specialisation once with :func:`specialised` and call it directly.
 
 from __future__ import annotations
 
+import numpy as np
 from numba import typeof
 from numba.core import types
 
@@ -23,18 +24,41 @@ def specialised(kernel, args: tuple, literal_positions: tuple[int, ...]):
     return kernel.compile(sig)
 
 
+def type_key(a):
+    """A hashable stand-in for ``numba.typeof(a)``, several times cheaper to compute, for
+    the kinds of arguments kernels take: arrays (dtype, dimensions, layout, writeable,
+    aligned: everything numba's array type holds), tuples and named tuples of them, and
+    scalars (by Python type).  Equal keys mean equal numba types."""
+    if isinstance(a, np.ndarray):
+        f = a.flags
+        return (a.dtype.str, a.ndim, f.c_contiguous, f.f_contiguous, f.writeable, f.aligned)
+    if isinstance(a, tuple):
+        return (type(a), *[type_key(x) for x in a])
+    return type(a)
+
+
 class SpecialisedCache:
-    """:func:`specialised` entry points of one kernel, by literal values and argument types."""
+    """:func:`specialised` entry points of one kernel, by literal values and argument types.
+
+    Looked up by :func:`type_key` (numba's ``typeof`` of every argument costs about as
+    much as a short game of simple teams); ``entries`` is keyed by the numba types."""
 
     def __init__(self, kernel, literal_positions: tuple[int, ...]):
         self.kernel = kernel
         self.literal_positions = literal_positions
         self.entries: dict = {}
+        self._by_key: dict = {}
 
     def __call__(self, *args):
-        key = tuple(int(args[i]) if i in self.literal_positions else typeof(a)
-                    for i, a in enumerate(args))
-        entry = self.entries.get(key)
+        fast = tuple(int(args[i]) if i in self.literal_positions else type_key(a)
+                     for i, a in enumerate(args))
+        entry = self._by_key.get(fast)
         if entry is None:
-            entry = self.entries[key] = specialised(self.kernel, args, self.literal_positions)
+            key = tuple(int(args[i]) if i in self.literal_positions else typeof(a)
+                        for i, a in enumerate(args))
+            entry = self.entries.get(key)
+            if entry is None:
+                entry = self.entries[key] = specialised(self.kernel, args,
+                                                        self.literal_positions)
+            entry = self._by_key[fast] = entry
         return entry(*args)
