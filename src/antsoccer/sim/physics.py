@@ -14,7 +14,7 @@ import math
 import numpy as np
 from numba import njit
 
-from antsoccer.sim.fdlibm import atan2, cos, sin, sincos
+from antsoccer.sim.fdlibm import atan2, sincos
 from antsoccer.sim.jrandom import next_double, scramble_seed
 from antsoccer.sim.state import (
     BX,
@@ -163,7 +163,14 @@ def set_ball_velocity(st, ph, speed, angle):
     """A push or a kick: the velocity (speed, angle) is handed over as components, rebuilt
     by the ball (length by sqrt, angle by atan2) and turned by one noise draw."""
     a = normalize_rad(angle)
-    v = vec(speed * cos(a), speed * sin(a))
+    s, c = sincos(a)  # = (sin(a), cos(a)): one argument reduction for both
+    set_ball_velocity_sc(st, ph, speed, s, c)
+
+
+@njit(cache=True)
+def set_ball_velocity_sc(st, ph, speed, s, c):
+    """:func:`set_ball_velocity` given the sine and cosine of the normalised angle."""
+    v = vec(speed * c, speed * s)
     u = next_double(st.rng) + ph.noise_offset
     v = sett(v, v[3] + ph.noise * u)
     b = st.ball
@@ -334,18 +341,20 @@ def robot_step(st, ph, k):
     turn_heading_to(r, k, normalize_rad(r[k, HT] + turn))
     # vel = setr(vec(hx, hy), speed): along the cached direction of the new heading vector
     m = ph.max_speed * c[k, C_SPEED]
-    vel = (m * r[k, DC], m * r[k, DS], m, 0.0)
-    if vel[0] == 0.0 and vel[1] == 0.0:
-        stx = vel[0]  # setr(vec(+-0, +-0), 0) keeps exactly these signed zeros
-        sty = vel[1]
+    vx = m * r[k, DC]
+    vy = m * r[k, DS]
+    speed = m
+    if vx == 0.0 and vy == 0.0:
+        stx = vx  # setr(vec(+-0, +-0), 0) keeps exactly these signed zeros
+        sty = vy
     else:
         # the step is rebuilt from the velocity's components: setr(vec(vx, vy), |v| dt)
-        vt = atan2(vel[1], vel[0])
+        vt = atan2(vy, vx)
         if vt == r[k, DA]:
             vs, vc = r[k, DS], r[k, DC]
         else:
             vs, vc = sincos(vt)
-        sm = math.sqrt(vel[0] * vel[0] + vel[1] * vel[1]) * dt
+        sm = math.sqrt(vx * vx + vy * vy) * dt
         stx = sm * vc
         sty = sm * vs
     px = r[k, RX]
@@ -354,11 +363,15 @@ def robot_step(st, ph, k):
     ty = py + sty
     L = ph.half_length
     W = ph.half_width
+    # setx / sety of the velocity: only its length is read afterwards (the push speed),
+    # so its angle is not re-derived
     if tx + R > L or tx - R < -L:
-        vel = setx(vel, 0.0)
+        vx = 0.0
+        speed = math.sqrt(vx * vx + vy * vy)
         stx = 0.0
     if ty + R > W or ty - R < -W:
-        vel = sety(vel, 0.0)
+        vy = 0.0
+        speed = math.sqrt(vx * vx + vy * vy)
         sty = 0.0
     tx = px + stx
     ty = py + sty
@@ -382,10 +395,16 @@ def robot_step(st, ph, k):
     if d2 < (R + 1e-6) * (R + 1e-6):
         d = math.sqrt(d2)
         if d < R:
-            out = setr(vec(dx, dy), R - d)
-            b[BX] = b[BX] + out[0]
-            b[BY] = b[BY] + out[1]
-            set_ball_velocity(st, ph, vel[2], out[3])
+            # out = setr(vec(dx, dy), R - d) with R - d > 0; the ball takes out's angle,
+            # whose sine and cosine serve again when normalising leaves it unchanged
+            t = atan2(dy, dx)
+            s, co = sincos(t)
+            b[BX] = b[BX] + (R - d) * co
+            b[BY] = b[BY] + (R - d) * s
+            a = normalize_rad(t)
+            if a != t:
+                s, co = sincos(a)
+            set_ball_velocity_sc(st, ph, speed, s, co)
             st.ints[I_LAST_TOUCH] = k
     if not blocked:
         r[k, RX] = tx
