@@ -17,7 +17,7 @@ from antsoccer.sim.sensing import position, sense_robots, sense_side_offsets, si
 from antsoccer.sim.state import I_TICK
 from antsoccer.sim.vec import vec
 from antsoccer.sim.world import World
-from antsoccer.teams import basic, brian
+from antsoccer.teams import basic, brian, schema_demo
 
 L, W, R = 1.37, 0.7625, 0.06
 SETTINGS = settings(max_examples=150, deadline=None,
@@ -60,3 +60,13 @@ def test_brian_closest_is_the_readable_one(w, p):
         slow = brian.closest_to(vec(px, py), vec(p[0], p[1]), mates, n_m)
         fast = brian.closest_to_offsets(px, py, p[0], p[1], rows, n, w.ph.robot_radius)
         assert fast == slow, k
+
+
+@SETTINGS
+@given(full_field())
+def test_schema_steering_is_the_readable_one(w):
+    mates, opps = np.zeros((10, 4)), np.zeros((10, 4))
+    for k in range(10):
+        fast = schema_demo.steer_sc(w.st, w.ph, k)
+        slow = schema_demo.steer(w.st, w.ph, k, mates, opps)
+        assert np.array(fast).tobytes() == np.array(slow).tobytes(), k  # bit for bit

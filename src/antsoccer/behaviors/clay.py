@@ -278,3 +278,56 @@ def weighted_add_xy(ax, ay, w, v):
         return ax, ay
     x, y = setr_xy(v[3], m)  # jsetr: m*cos t, m*sin t for either sign of m
     return ax + x, ay + y
+
+
+# -- reusing a sine and cosine -------------------------------------------------------------
+# Clay rebuilds every output from its components, r*cos t and r*sin t, by atan2: most of
+# the time (about 85 % here) the rebuilt angle is t again, bit for bit, and its sine and
+# cosine, which the next rescaling needs, are the ones already computed.
+
+
+@register_jitable
+def sincos_as(t, t0, s0, c0):
+    """sincos(t), given (s0, c0) = sincos(t0): reused when t is t0 (not for zeros, whose
+    sign ``==`` does not see)."""
+    if t == t0 and t != 0.0:
+        return s0, c0
+    return sincos(t)
+
+
+@register_jitable
+def unit_along_sc(v, t0, s0, c0):
+    """(``linear_attraction(v, 0, 0)``, sin, cos of v's angle), given sincos(t0)."""
+    s, c = sincos_as(v[3], t0, s0, c0)
+    return vec(1.0 * c, 1.0 * s), s, c
+
+
+@register_jitable
+def weighted_add_sc(ax, ay, w, v, t0, s0, c0):
+    """:func:`weighted_add_xy` given (s0, c0) = sincos(t0), reused when v's angle is t0."""
+    m = v[2] * w
+    if m == 0.0:
+        return ax, ay
+    s, c = sincos_as(v[3], t0, s0, c0)
+    return ax + m * c, ay + m * s
+
+
+@register_jitable
+def swirl_vv_sc(o, ref_t, sphere, safety):
+    """(:func:`swirl_vv_lean`, t, sin t, cos t) with t the angle it was built along (nan
+    for the zero result)."""
+    delta = -best_turn(ref_t, o[3])
+    if not abs(delta) < PI / 2:
+        return REBUILT_ZERO, np.nan, 0.0, 0.0
+    ang = normalize_rad(o[3] - PI / 2) if delta < 0.0 else normalize_rad(o[3] + PI / 2)
+    r = o[2]
+    if r < safety:
+        m = 1.0
+    elif r < sphere:
+        m = (sphere - r) / (sphere - safety)
+    else:
+        m = 0.0
+    if m == 0.0:
+        return REBUILT_ZERO, np.nan, 0.0, 0.0
+    s, c = sincos(ang)
+    return vec(0.0 + m * c, 0.0 + m * s), ang, s, c

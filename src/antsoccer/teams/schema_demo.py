@@ -15,22 +15,30 @@ sides; Avoid's cap to the largest single magnitude and its float32 HUGE; Swirl's
 delta = 0 -> counter-clockwise rule.
 """
 
+import math
+
 from numba import njit
 
 from antsoccer.behaviors.clay import (
+    HUGE,
     average_vv,
     avoid,
     avoid_lean,
     jsetr,
     linear_attraction,
+    sincos_as,
     swirl_vv,
     swirl_vv_lean,
+    swirl_vv_sc,
+    unit_along_sc,
+    weighted_add_sc,
     weighted_add_xy,
     weighted_sum2,
     weighted_sum3,
 )
-from antsoccer.sim.fdlibm import atan2
+from antsoccer.sim.fdlibm import atan2, sincos
 from antsoccer.sim.sensing import (
+    SURFACE_RANGE,
     can_kick,
     ego_ball,
     ego_ball_xy,
@@ -41,10 +49,11 @@ from antsoccer.sim.sensing import (
     player_number,
     sense_mates,
     sense_robots,
+    side_of,
     team_range,
     time_ms,
 )
-from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED
+from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED, I_TICK, RX, RY
 from antsoccer.sim.vec import setr_xy, vadd, vec, vlen, vsub
 
 R = 0.06  # abstract_robot.RADIUS
@@ -125,13 +134,102 @@ def steer_lean(st, ph, k, mates):
 
 
 @njit(cache=True)
+def avoid_mates_sc(st, ph, k, sphere, safety):
+    """``avoid_lean(mates, sense_mates(st, ph, k, mates, False), sphere, safety)`` in one
+    pass over the teammates, each surface vector's sine and cosine reused where its
+    rebuilt angle is the same; returns (avoid vector, t, sin t, cos t), t the angle the
+    capped sum was rescaled along (nan when not capped)."""
+    ax = 0.0
+    ay = 0.0
+    max_mag = 0.0
+    if st.ints[I_TICK] != 0:  # the first control call senses no robots
+        first, stop = team_range(ph, side_of(ph, k))
+        r = st.robots
+        R = ph.robot_radius
+        for j in range(first, stop):
+            if j == k:
+                continue
+            # surface_from_offset(dx, dy, R), keeping sincos of the offset's angle
+            dx = r[j, RX] - r[k, RX]
+            dy = r[j, RY] - r[k, RY]
+            d = math.sqrt(dx * dx + dy * dy)
+            t = atan2(dy, dx)
+            s, c = sincos(t)
+            m0 = 0.0 if d < R else d - R
+            x = m0 * c
+            y = m0 * s
+            rr = vlen(x, y)
+            if rr >= SURFACE_RANGE:
+                continue
+            if rr < safety:
+                m = -1.0 * HUGE
+            elif rr < sphere:
+                m = -1.0 * (sphere - rr) / (sphere - safety)
+            else:
+                continue  # m = 0: a zero-length term
+            s2, c2 = sincos_as(atan2(y, x), t, s, c)  # jsetr(o, m) along o's angle
+            if abs(m) > max_mag:
+                max_mag = abs(m)
+            ax = ax + m * c2
+            ay = ay + m * s2
+    if vlen(ax, ay) > 1.0:
+        t = atan2(ay, ax)
+        s, c = sincos(t)
+        return vec(max_mag * c, max_mag * s), t, s, c
+    return vec(ax, ay), math.nan, 0.0, 0.0
+
+
+@njit(cache=True)
+def steer_sc(st, ph, k):
+    """:func:`steer_lean`, bit for bit, reusing sines and cosines where Clay's rebuilt
+    angles come out the same (see :mod:`antsoccer.behaviors.clay`)."""
+    bx, by = ego_ball_xy(st, k)
+    ogx, ogy = ego_our_goal_xy(st, ph, k)
+    tgx, tgy = ego_their_goal_xy(st, ph, k)
+    if not behind_ball((bx, by), (tgx, tgy)):
+        b = vec(bx, by)
+        sx = ogx + bx
+        sy = ogy + by
+        sr = vlen(sx, sy)
+        ht = atan2(sy, sx) if sr > 0.0 else atan2(ogy, ogx)
+        hs, hc = sincos(ht)
+        h = vec((sr * 0.5) * hc, (sr * 0.5) * hs)  # setr_xy(ht, sr / 2)
+        av, t, s, c = avoid_mates_sc(st, ph, k, AVOID_SPHERE, AVOID_SAFETY)
+        x, y = weighted_add_sc(0.0, 0.0, 0.8, av, t, s, c)
+        sw, t, s, c = swirl_vv_sc(b, h[3], SWIRL_SPHERE, SWIRL_SAFETY)
+        x, y = weighted_add_sc(x, y, 1.2, sw, t, s, c)
+        la, s, c = unit_along_sc(h, ht, hs, hc)
+        x, y = weighted_add_sc(x, y, 1.0, la, h[3], s, c)
+        return vec(x, y)
+    if player_number(ph, k) == 0:
+        b = vec(bx, by)
+        la, s, c = unit_along_sc(b, math.nan, 0.0, 0.0)
+        x, y = weighted_add_sc(0.0, 0.0, 1.0, la, b[3], s, c)
+        x, y = weighted_add_xy(x, y, 1.2, linear_attraction(vec(ogx, ogy), BACK_CZ, BACK_DZ))
+        return vec(x, y)
+    qx = bx - tgx
+    qy = by - tgy
+    qt = atan2(qy, qx) if vlen(qx, qy) > 0.0 else atan2(by, bx)
+    jx, jy = setr_xy(qt, R)
+    ssx = jx + bx
+    ssy = jy + by
+    ssr = vlen(ssx, ssy)
+    ss = (ssx, ssy, ssr, atan2(ssy, ssx) if ssr > 0.0 else qt)
+    av, t, s, c = avoid_mates_sc(st, ph, k, AVOID_SPHERE, AVOID_SAFETY)
+    x, y = weighted_add_sc(0.0, 0.0, 0.8, av, t, s, c)
+    la, s, c = unit_along_sc(ss, math.nan, 0.0, 0.0)
+    x, y = weighted_add_sc(x, y, 1.0, la, ss[3], s, c)
+    return vec(x, y)
+
+
+@njit(cache=True)
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     t0 = time_ms(st, ph) == 0
     for k in range(first, stop):
         # steer's result is already rebuilt (rebuilding again changes nothing), and
         # jsetr(out, 1) keeps the angle: only the speed is capped
-        out = (1.0, 0.0, 1.0, 0.0) if t0 else steer_lean(st, ph, k, mates)
+        out = (1.0, 0.0, 1.0, 0.0) if t0 else steer_sc(st, ph, k)
         st.commands[k, C_HEADING] = out[3]
         st.commands[k, C_SPEED] = 1.0 if out[2] > 1.0 else out[2]
         st.commands[k, C_KICK] = 1.0 if can_kick(st, ph, k) else 0.0
