@@ -66,7 +66,12 @@ def test_brian_closest_is_the_readable_one(w, p):
 @given(full_field())
 def test_schema_steering_is_the_readable_one(w):
     mates, opps = np.zeros((10, 4)), np.zeros((10, 4))
+    angles = [np.zeros(25), np.zeros(25)]
+    n = [schema_demo.pair_angles(w.st, w.ph, side, angles[side]) for side in (0, 1)]
+    assert n == [5, 5]
     for k in range(10):
-        fast = schema_demo.steer_sc(w.st, w.ph, k)
-        slow = schema_demo.steer(w.st, w.ph, k, mates, opps)
-        assert np.array(fast).tobytes() == np.array(slow).tobytes(), k  # bit for bit
+        slow = np.array(schema_demo.steer(w.st, w.ph, k, mates, opps)).tobytes()
+        shared = schema_demo.steer_sc(w.st, w.ph, k, angles[k // 5], 5)
+        alone = schema_demo.steer_sc(w.st, w.ph, k, angles[0], 0)
+        assert np.array(shared).tobytes() == slow, k  # bit for bit
+        assert np.array(alone).tobytes() == slow, k

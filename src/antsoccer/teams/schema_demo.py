@@ -17,7 +17,8 @@ delta = 0 -> counter-clockwise rule.
 
 import math
 
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
 
 from antsoccer.behaviors.clay import (
     HUGE,
@@ -36,7 +37,7 @@ from antsoccer.behaviors.clay import (
     weighted_sum2,
     weighted_sum3,
 )
-from antsoccer.sim.fdlibm import atan2, sincos
+from antsoccer.sim.fdlibm import _compile_as_stack_array, atan2, atan2_pair, sincos
 from antsoccer.sim.sensing import (
     SURFACE_RANGE,
     can_kick,
@@ -133,12 +134,51 @@ def steer_lean(st, ph, k, mates):
     return vec(x, y)
 
 
+NMAX = 11  # robots a side
+
+
+def _pair_scratch():
+    return [0.0] * (NMAX * NMAX)
+
+
+_compile_as_stack_array(_pair_scratch, types.float64, ir.DoubleType(), NMAX * NMAX)
+
+
 @njit(cache=True)
-def avoid_mates_sc(st, ph, k, sphere, safety):
+def pair_angles(st, ph, side, out):
+    """Fill out[a * n + b] with the angle (atan2) of the offset from the team's a-th robot
+    to its b-th, for every ordered pair, one ``atan`` per pair (the offset back is the
+    exact negation of a non-zero difference: :func:`~antsoccer.sim.fdlibm.atan2_pair`).
+    Returns n, or 0 when out is too small (then :func:`avoid_mates_sc` computes every
+    angle itself)."""
+    first, stop = team_range(ph, side)
+    n = stop - first
+    if n * n > out.shape[0]:
+        return 0
+    r = st.robots
+    for a in range(n):
+        for b in range(a + 1, n):
+            ka = first + a
+            kb = first + b
+            dx = r[kb, RX] - r[ka, RX]
+            dy = r[kb, RY] - r[ka, RY]
+            if dx != 0.0 and dy != 0.0:
+                tab, tba = atan2_pair(dy, dx)
+            else:  # x - x is +0 both ways: the offset back is not the negation
+                tab = atan2(dy, dx)
+                tba = atan2(r[ka, RY] - r[kb, RY], r[ka, RX] - r[kb, RX])
+            out[a * n + b] = tab
+            out[b * n + a] = tba
+    return n
+
+
+@njit(cache=True)
+def avoid_mates_sc(st, ph, k, sphere, safety, angles, n_angles):
     """``avoid_lean(mates, sense_mates(st, ph, k, mates, False), sphere, safety)`` in one
     pass over the teammates, each surface vector's sine and cosine reused where its
     rebuilt angle is the same; returns (avoid vector, t, sin t, cos t), t the angle the
-    capped sum was rescaled along (nan when not capped)."""
+    capped sum was rescaled along (nan when not capped).  The offsets' angles come from
+    :func:`pair_angles` (``angles``, of a team of ``n_angles``; 0: none)."""
     ax = 0.0
     ay = 0.0
     max_mag = 0.0
@@ -153,7 +193,10 @@ def avoid_mates_sc(st, ph, k, sphere, safety):
             dx = r[j, RX] - r[k, RX]
             dy = r[j, RY] - r[k, RY]
             d = math.sqrt(dx * dx + dy * dy)
-            t = atan2(dy, dx)
+            if n_angles > 0:
+                t = angles[(k - first) * n_angles + (j - first)]
+            else:
+                t = atan2(dy, dx)
             s, c = sincos(t)
             m0 = 0.0 if d < R else d - R
             x = m0 * c
@@ -180,9 +223,10 @@ def avoid_mates_sc(st, ph, k, sphere, safety):
 
 
 @njit(cache=True)
-def steer_sc(st, ph, k):
+def steer_sc(st, ph, k, angles, n_angles):
     """:func:`steer_lean`, bit for bit, reusing sines and cosines where Clay's rebuilt
-    angles come out the same (see :mod:`antsoccer.behaviors.clay`)."""
+    angles come out the same (see :mod:`antsoccer.behaviors.clay`), with the teammate
+    offsets' angles of :func:`pair_angles` (n_angles = 0: none)."""
     bx, by = ego_ball_xy(st, k)
     ogx, ogy = ego_our_goal_xy(st, ph, k)
     tgx, tgy = ego_their_goal_xy(st, ph, k)
@@ -194,7 +238,7 @@ def steer_sc(st, ph, k):
         ht = atan2(sy, sx) if sr > 0.0 else atan2(ogy, ogx)
         hs, hc = sincos(ht)
         h = vec((sr * 0.5) * hc, (sr * 0.5) * hs)  # setr_xy(ht, sr / 2)
-        av, t, s, c = avoid_mates_sc(st, ph, k, AVOID_SPHERE, AVOID_SAFETY)
+        av, t, s, c = avoid_mates_sc(st, ph, k, AVOID_SPHERE, AVOID_SAFETY, angles, n_angles)
         x, y = weighted_add_sc(0.0, 0.0, 0.8, av, t, s, c)
         sw, t, s, c = swirl_vv_sc(b, h[3], SWIRL_SPHERE, SWIRL_SAFETY)
         x, y = weighted_add_sc(x, y, 1.2, sw, t, s, c)
@@ -215,7 +259,7 @@ def steer_sc(st, ph, k):
     ssy = jy + by
     ssr = vlen(ssx, ssy)
     ss = (ssx, ssy, ssr, atan2(ssy, ssx) if ssr > 0.0 else qt)
-    av, t, s, c = avoid_mates_sc(st, ph, k, AVOID_SPHERE, AVOID_SAFETY)
+    av, t, s, c = avoid_mates_sc(st, ph, k, AVOID_SPHERE, AVOID_SAFETY, angles, n_angles)
     x, y = weighted_add_sc(0.0, 0.0, 0.8, av, t, s, c)
     la, s, c = unit_along_sc(ss, math.nan, 0.0, 0.0)
     x, y = weighted_add_sc(x, y, 1.0, la, ss[3], s, c)
@@ -226,10 +270,12 @@ def steer_sc(st, ph, k):
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     t0 = time_ms(st, ph) == 0
+    angles = _pair_scratch()
+    n_angles = 0 if t0 else pair_angles(st, ph, side, angles)
     for k in range(first, stop):
         # steer's result is already rebuilt (rebuilding again changes nothing), and
         # jsetr(out, 1) keeps the angle: only the speed is capped
-        out = (1.0, 0.0, 1.0, 0.0) if t0 else steer_sc(st, ph, k)
+        out = (1.0, 0.0, 1.0, 0.0) if t0 else steer_sc(st, ph, k, angles, n_angles)
         st.commands[k, C_HEADING] = out[3]
         st.commands[k, C_SPEED] = 1.0 if out[2] > 1.0 else out[2]
         st.commands[k, C_KICK] = 1.0 if can_kick(st, ph, k) else 0.0
