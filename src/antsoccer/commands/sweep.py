@@ -22,8 +22,8 @@ def add_arguments(p) -> None:
                         "e.g. K=0.3,0.5,0.7; repeat for several: every combination is run")
     p.add_argument("--seeds", type=limits.seeds, default=2,
                    help="seeds per combination (default 2)")
-    p.add_argument("--games", type=limits.games, default=50, metavar="N",
-                   help="games per stage (default 50)")
+    p.add_argument("--games", type=limits.games, default=300, metavar="N",
+                   help="games per stage (default 300, the paper's)")
     p.add_argument("--length", type=limits.game_seconds, default=120.0, metavar="SECONDS",
                    help="game length in simulated seconds (default 120, the paper's)")
     p.add_argument("--opponents", default="empty,null,brian",
