@@ -146,7 +146,7 @@ def test_exploration_schedule():
 
 def test_exploration_restarts_each_game():
     """Each game's first decisions are random again: the schedule restarts at kick-off."""
-    team = LearningTeam(LearnerConfig(exploration_k=0.5))
+    team = LearningTeam(LearnerConfig(exploration_k=0.5, exploration_tau_s=10.0))
     explored = []
     for seed in range(3):
         play_game(team, "empty", seed=seed)

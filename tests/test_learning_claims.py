@@ -117,3 +117,16 @@ def test_learning_works_against_brian_team(seed):
     learned = _frozen_score_rate(team.table.copy(), cfg, evaluation)
     uniform = _frozen_score_rate(np.zeros_like(team.table), cfg, evaluation)
     assert learned > uniform + 2.0, (learned, uniform)
+
+
+def test_the_study_measures_the_shipped_defaults():
+    """docs/learning.md's "defaults" row is trained with LearnerConfig()'s values, and each
+    variant's config is fixed whatever the defaults become (STUDY_BASE + its changes)."""
+    from antsoccer.experiments import ablation as A
+
+    assert A._config(A.DEFAULT) == LearnerConfig()
+    names = [v.name for v in A.VARIANTS]
+    assert len(names) == len(set(names))
+    assert A._config(A.VARIANTS[0].changes).alpha == 0.05  # the first implementation
+    assert set(A.EVAL_SEEDS).isdisjoint(
+        A.game_seed("ablation", s, i) for s in range(8) for i in range(1200))

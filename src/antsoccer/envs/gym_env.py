@@ -84,10 +84,10 @@ class SoccerEnv(gym.Env):
     ## Rewards
 
     ``reward="paper"`` (default): the paper's rewards summed over the side: every
-    finished action earns its immediate reward, +I / 0 / -I (I = 1): only when the robot
-    itself touched the ball (``require_touch``), +I if the ball came >= 0.05 m closer to
-    the opponent goal or a teammate touched it too, -I if it went back or an opponent
-    touched it; each goal scored +D, each goal conceded -D (D = 10; the tabular learner
+    finished action earns the learning team's immediate reward (its
+    ``immediate_reward_mode``; by default +I if the ball came >= 0.05 m closer to the
+    opponent goal during the action, -I if it went back as far, else 0; I = 1); each
+    goal scored +D, each goal conceded -D (D = 10; the tabular learner
     spreads D over its last HS decisions as D / k: here the agent's own credit
     assignment does that).  ``reward="goals"``: +1 per goal scored, -1 per goal conceded.
 

@@ -80,9 +80,9 @@ class TabularAgent:
                                        c.delayed_reward, c.alpha, mode == "target")
                 for i in range(nf):
                     if learning:
-                        if mode == "per_robot":
+                        if mode in ("per_robot", "per_robot_target"):
                             apply_delayed(self.q, hist[i], hs, head[i], count[i], float(js),
-                                          c.delayed_reward, c.alpha)
+                                          c.delayed_reward, c.alpha, mode == "per_robot_target")
                         elif mode == "terminal" and pending[i]:
                             QL.watkins_terminal(self.q, traces[i], s_prev[i], a_prev[i],
                                                 js * c.delayed_reward, c.alpha,

@@ -60,10 +60,11 @@ _P = {**PAPER, "redecide_on_state_change": False}
 _PR = {**_P, "immediate_reward_mode": "progress"}
 _A = {**_PR, "alpha": 0.01}
 _K = {**_A, "exploration_k": 0.6}
-_O = {**_K, "delayed_reward_mode": "once"}
-_C = {**_O, "step_size": "counted"}
-_T3 = {**_C, "exploration_tau_s": 3.0}
-DEFAULT = {**_T3, "delayed_reward_mode": "target"}
+_C = {**_K, "step_size": "counted"}
+DEFAULT = {**_C, "exploration_tau_s": 3.0}
+_O = {**_K, "delayed_reward_mode": "once"}  # the branch with the goal reward once per entry
+_OC = {**DEFAULT, "delayed_reward_mode": "once"}
+_T = {**DEFAULT, "delayed_reward_mode": "target"}
 
 #: (group, variant): "path" -- the cumulative steps from the first implementation to the
 #: defaults; "back" -- the defaults with one departure set back to the paper's (spec's)
@@ -77,57 +78,48 @@ VARIANTS = (
             "(+I/0/-I), no touch terms"),
     Variant("v3_alpha", _A, "+ alpha 0.01 (four robots update one shared table)"),
     Variant("v4_k", _K, "+ K = 0.6"),
-    Variant("v5_once", _O, "+ a goal's delayed reward reaches each shared entry once"),
-    Variant("x_counted", _C, "+ count-based step size max(alpha, 1/n)"),
-    Variant("c_tau3", _T3, "+ exploration decays 3x faster (tau 3 s)"),
-    Variant("C_t", DEFAULT, "+ the goal's reward bounded: a step alpha/k towards +-D "
-            "(**the defaults**)"),
+    Variant("N_counted", _C, "+ count-based step size max(alpha, 1/n)"),
+    Variant("defaults", DEFAULT, "+ exploration decays 3x faster (tau 3 s): **the defaults**"),
     # the defaults with one departure undone
     Variant("L_paper", {**PAPER, "immediate_reward_mode": "team_touch", "alpha": 0.1},
             "the paper as written, spec's values (`--param preset=paper`)"),
-    Variant("L_change", {**DEFAULT, "redecide_on_state_change": True},
+    Variant("N_change", {**DEFAULT, "redecide_on_state_change": True},
             "defaults, but decide again on every state change"),
-    Variant("L_touch", {**DEFAULT, "immediate_reward_mode": "team_touch"},
-            "defaults, but the spec's immediate reward (team touches count)"),
-    Variant("L_own", {**DEFAULT, "immediate_reward_mode": "own_touch"},
-            "defaults, but the first implementation's own-touch reward"),
-    Variant("L_alpha", {**DEFAULT, "alpha": 0.1}, "defaults, but alpha 0.1 (spec)"),
-    Variant("L_K", {**DEFAULT, "exploration_k": 0.7}, "defaults, but K = 0.7"),
-    Variant("L_tau", {**DEFAULT, "exploration_tau_s": 10.0},
-            "defaults, but tau 10 s (spec)"),
-    Variant("L_delayed", {**DEFAULT, "delayed_reward_mode": "per_robot"},
-            "defaults, but the goal's reward added to each robot's history (spec)"),
-    Variant("L_step", {**DEFAULT, "step_size": "constant"},
+    Variant("N_touch", {**DEFAULT, "immediate_reward_mode": "team_touch"},
+            "defaults, but the spec's immediate reward (touches count)"),
+    Variant("N_alpha", {**DEFAULT, "alpha": 0.1}, "defaults, but alpha 0.1 (spec)"),
+    Variant("N_step", {**DEFAULT, "step_size": "constant"},
             "defaults, but a constant step size"),
     # tried, not adopted
-    Variant("x_d0", {**_O, "delayed_reward": 0.0}, "v5 with no goal reward (D = 0)"),
-    Variant("x_tau3", {**_O, "exploration_tau_s": 3.0}, "v5 with tau 3 s (no counted step)"),
-    Variant("x_alpha005", {**_O, "alpha": 0.005}, "v5 with alpha 0.005"),
-    Variant("t_target", {**_O, "delayed_reward_mode": "target"},
-            "v5 with the bounded goal reward (no counted step, tau 10 s)"),
+    Variant("c_tau3", _OC, "defaults, but a goal's reward reaches each shared entry once"),
+    Variant("C_t", _T, "defaults, but once and bounded: a step alpha/k towards +-D"),
+    Variant("P_t", {**DEFAULT, "delayed_reward_mode": "per_robot_target"},
+            "defaults, but bounded (per robot's history)"),
     Variant("t_terminal", {**_O, "delayed_reward_mode": "terminal"},
-            "v5 with the goal as the TD reward of each robot's last action (traces carry it)"),
+            "v4 + the goal as the TD reward of each robot's last action (traces carry it)"),
+    Variant("v5_once", _O, "v4 + a goal's reward once per shared entry"),
+    Variant("x_counted", {**_O, "step_size": "counted"}, "v4 + once + counted step"),
+    Variant("x_tau3", {**_O, "exploration_tau_s": 3.0}, "v4 + once + tau 3 s"),
+    Variant("x_d0", {**_O, "delayed_reward": 0.0}, "v4 + once, no goal reward (D = 0)"),
+    Variant("x_alpha005", {**_O, "alpha": 0.005}, "v4 + once, alpha 0.005"),
+    Variant("t_target", {**_O, "delayed_reward_mode": "target"}, "v4 + once and bounded"),
     Variant("t_target_counted", {**_C, "delayed_reward_mode": "target"},
-            "defaults with tau 10 s (before the tau change)"),
-    Variant("C_D3", {**_T3, "delayed_reward": 3.0}, "defaults' predecessor with D = 3"),
-    Variant("C_D1", {**_T3, "delayed_reward": 1.0}, "defaults' predecessor with D = 1"),
-    Variant("C_HS3", {**_T3, "history_size": 3}, "defaults' predecessor with HS = 3"),
-    Variant("C_lin", {**_T3, "immediate_reward_mode": "progress_linear"},
-            "defaults' predecessor with I per metre of progress (potential-based shaping)"),
-    Variant("C_g7", {**_T3, "gamma": 0.7}, "defaults' predecessor with gamma 0.7"),
-    Variant("Ct_D20", {**DEFAULT, "delayed_reward": 20.0}, "defaults with D = 20"),
-    Variant("Ct_nokick", {**DEFAULT, "redecide_after_kick": False},
-            "defaults, but a kicking action runs on after the kick"),
-    Variant("I_ownprog", {**DEFAULT, "immediate_reward_mode": "own_progress"},
-            "defaults, progress rewarded only to robots that touched the ball (per-robot "
-            "credit)"),
-    Variant("I_lam0", {**DEFAULT, "lam": 0.0}, "defaults with lambda 0 (no traces)"),
-    Variant("G5", {**DEFAULT, "action_gap": 0.5}, "defaults with advantage learning, "
-            "kappa 0.5"),
-    Variant("G9", {**DEFAULT, "action_gap": 0.9}, "defaults with advantage learning, "
-            "kappa 0.9"),
+            "v4 + counted + once and bounded"),
+    Variant("C_D3", {**_OC, "delayed_reward": 3.0}, "defaults + once, D = 3"),
+    Variant("C_D1", {**_OC, "delayed_reward": 1.0}, "defaults + once, D = 1"),
+    Variant("C_HS3", {**_OC, "history_size": 3}, "defaults + once, HS = 3"),
+    Variant("C_lin", {**_OC, "immediate_reward_mode": "progress_linear"},
+            "defaults + once, I per metre of progress (potential-based shaping)"),
+    Variant("C_g7", {**_OC, "gamma": 0.7}, "defaults + once, gamma 0.7"),
+    Variant("Ct_D20", {**_T, "delayed_reward": 20.0}, "defaults + once and bounded, D = 20"),
+    Variant("Ct_nokick", {**_T, "redecide_after_kick": False},
+            "defaults + once and bounded, a kicking action runs on after the kick"),
+    Variant("G5", {**_T, "action_gap": 0.5}, "defaults + once and bounded, advantage "
+            "learning kappa 0.5"),
+    Variant("G9", {**_T, "action_gap": 0.9}, "defaults + once and bounded, advantage "
+            "learning kappa 0.9"),
 )
-GROUPS = {"path": VARIANTS[:9], "back": VARIANTS[8:18], "tried": VARIANTS[18:]}
+GROUPS = {"path": VARIANTS[:7], "back": VARIANTS[6:12], "tried": VARIANTS[12:]}
 
 
 def parse_variant(text: str) -> Variant:
@@ -210,6 +202,29 @@ def closest_policy(actions: tuple) -> tuple[str, list]:
     match = MatchConfig(rules=RulesConfig(length_s=120.0))
     return "".join("ASDCF"[a] for a in actions), [_play(team, "brian", s, match)
                                                   for s in EVAL_SEEDS]
+
+
+#: which `closest` codes `repaired` sets to attack: none, me, opponent, me and opponent
+REPAIRS = ((), (0,), (2,), (0, 2))
+
+
+def repaired(args) -> float:
+    """Frozen greedy score-rate vs BrianTeam (50 evaluation games) of a stored unit's table
+    after the BrianTeam stage, with "attack" made the greedy action in every state whose
+    `closest` is in ``fix``: how much the table's mistakes there cost."""
+    from antsoccer.learning.state import decode
+    from antsoccer.teams.braitenberg import LearningTeam
+
+    path, fix = args
+    u = json.loads(Path(path).read_text())
+    q = np.array(u["tables"]["brian"])
+    for s in range(len(q)):
+        if decode(s)[1] in fix:
+            q[s, 0] = q[s].max() + 1.0
+    team = LearningTeam(_config({**u["changes"], "exploration_k": 0.0}), q, freeze=True)
+    match = MatchConfig(rules=RulesConfig(length_s=120.0))
+    g = np.asarray([_play(team, "brian", s, match) for s in EVAL_SEEDS], dtype=np.float64)
+    return float(score_rate(g[:, 0], g[:, 1]).mean())
 
 
 # -- statistics ------------------------------------------------------------------------
@@ -358,10 +373,24 @@ def fixed_markdown(out: Path) -> str:
     return "\n".join(lines)
 
 
+def repaired_markdown(out: Path) -> str:
+    rp = out / "repaired.json"
+    if not rp.exists():
+        return "(not computed: run with --fixed)"
+    names = {"": "the learned table as it is", "0": "attack wherever I am closest",
+             "2": "attack wherever an opponent is closest",
+             "0,2": "attack wherever I or an opponent is closest"}
+    lines = ["| the defaults' tables after the BrianTeam stage, with ... | frozen score-rate "
+             "vs BrianTeam | worst seed |", "|---|---|---|"]
+    for key, values in json.loads(rp.read_text()).items():
+        lines.append(f"| {names[key]} | {fmt(bootstrap(values))} | {min(values):+.2f} |")
+    return "\n".join(lines)
+
+
 def goals_markdown(out: Path, seeds: int) -> str:
     """The issue's four goals for the defaults, each with its interval and a verdict that
     says yes only where the interval resolves it."""
-    units = load_units(out, "C_t", seeds)
+    units = load_units(out, "defaults", seeds)
     if not units:
         return "(no units of the defaults stored)"
     s = summarise(units)
@@ -393,6 +422,7 @@ def write_doc(path: Path, out: Path, seeds: int) -> None:
     """Rewrite the generated blocks of docs/learning.md (between ``<!-- study:NAME -->``
     and ``<!-- /study:NAME -->``) from the stored units; the prose around them stays."""
     blocks = {"goals": goals_markdown(out, seeds), "fixed": fixed_markdown(out),
+              "repaired": repaired_markdown(out),
               **{g: table_markdown(out, vs, seeds) for g, vs in GROUPS.items()}}
     text = path.read_text()
     for name, body in blocks.items():
@@ -445,6 +475,13 @@ def main(argv=None) -> int:
             grid = list(itertools.product(range(3), repeat=3))  # attack, support, defend
             with get_context("spawn").Pool(a.workers) as pool:
                 pp.write_text(json.dumps(dict(pool.map(closest_policy, grid))))
+        rp = out / "repaired.json"
+        paths = [str(_unit_path(out, "defaults", s)) for s in range(a.seeds)]
+        if not rp.exists() and all(Path(x).exists() for x in paths):
+            with get_context("spawn").Pool(a.workers) as pool:
+                res = {",".join(map(str, fix)): pool.map(repaired, [(x, fix) for x in paths])
+                       for fix in REPAIRS}
+            rp.write_text(json.dumps(res))
     print(table_markdown(out, variants, a.seeds))
     if a.doc:
         write_doc(Path(a.doc), out, a.seeds)

@@ -32,7 +32,7 @@ ALIASES = {
 
 
 #: how a goal's delayed reward reaches the shared table (``delayed_reward_mode``)
-DELAYED_MODES = ("per_robot", "once", "target", "terminal")
+DELAYED_MODES = ("per_robot", "once", "target", "terminal", "per_robot_target")
 #: the learning rate's rule (``step_size``)
 STEP_SIZES = ("constant", "counted")
 
@@ -71,10 +71,11 @@ class LearnerConfig:
     #: team's ball events), progress (+I/0/-I by ball progress, no touch terms),
     #: progress_linear (I per metre of ball progress), own_progress (progress, only for
     #: actions in which the robot itself touched the ball)
-    delayed_reward_mode: str = "target"  #: per_robot (each robot's history, so a shared
+    delayed_reward_mode: str = "per_robot"  #: per_robot (each robot's history, so a shared
     #: entry can get D/k once per robot), once (each table entry once per goal), target
     #: (once, as a step alpha/k towards +-D: bounded) or terminal (the goal is the TD
-    #: reward of each robot's last action, no bootstrap; traces carry it back)
+    #: reward of each robot's last action, no bootstrap; traces carry it back) or
+    #: per_robot_target (each robot's history, as steps alpha/k towards +-D: bounded)
     initial_q: float = 0.0  #: Q value of every entry of a new table (probabilities 0.2 either way)
     forced_action: int = -1  #: debug: every field player runs this action (0..4), no learning
     # -- motion (spec 1, Arkin/Balch motor-schema shapes) --

@@ -3,22 +3,26 @@
 **Immediate** (:func:`action_reward`), given when a robot's action ends (at its next
 decision).  The paper rewards an action "whether it pushed the ball closer to the opponent
 goal, or one of the teammates or the robot itself touching the ball again in the next
-step", and punishes the ball going back or an opponent getting it.  Read as credit for
-the robot's *own* ball play (``require_touch``, the default), over the action's duration:
+step", and punishes the ball going back or an opponent getting it.  Over the action's
+duration, with *progress* the metres the ball came closer to the opponent goal:
 
-- no reward at all unless the robot itself touched (pushed or kicked) the ball;
-- *good*: the ball got at least ``threshold`` m closer to the opponent goal, or a
-  teammate touched it too (the ball stayed ours: a pass arrived);
-- *bad*: the ball got at least ``threshold`` m closer to the own goal, or an opponent
-  touched it ("an opponent got it");
+- ``progress`` (the default): +I if progress >= threshold, -I if <= -threshold, else 0;
+  nobody's touches count (docs/learning.md: touch terms rank "everyone supports" above
+  "everyone attacks");
+- ``team_touch`` (the paper as written, ``--param preset=paper``): good = progress, or
+  the robot or a teammate touched the ball; bad = the ball went back, or an opponent
+  touched it; reward ``I * (good - bad)``;
+- ``own_touch`` (the first implementation): as team_touch, but nothing unless the robot
+  itself touched the ball;
+- ``own_progress``: progress, only for actions in which the robot touched the ball;
+- ``progress_linear``: I per metre of progress (potential-based shaping).
 
-reward = ``I * (good - bad)``, so +I, 0 or -I.  With ``require_touch`` off every robot is
-rewarded for the team's ball events (its own touch then counts as good too).
-
-**Delayed** (:func:`apply_delayed`): when a goal is scored, the last HS (state, action)
-entries of each robot's history are rewarded (goal scored) or punished (goal received),
-each inversely proportional to its temporal distance from the last action: the k-th most
-recent entry (k = 1 the latest) gets ``D / k``, applied as ``Q += alpha * (+-D / k)``.
+**Delayed** (:func:`apply_delayed`, :func:`apply_delayed_once`): when a goal is scored,
+the last HS (state, action) entries of each robot's history are rewarded (goal scored)
+or punished (goal received), each inversely proportional to its temporal distance from
+the last action: the k-th most recent entry (k = 1 the latest) gets ``D / k``, added as
+``Q += alpha * (+-D / k)`` or, bounded, as a step ``Q += alpha / k * (+-D - Q)``; per
+robot's history, or once per shared table entry.
 
 A history is a ring buffer of ``HS`` flat table indices ``s * n_actions + a`` (an entry is
 added when the robot's (state, action) changes) with a head (next write position) and a
@@ -84,11 +88,15 @@ def history_push(hist, size, head, count, entry):
 
 
 @njit(cache=True)
-def apply_delayed(q, hist, size, head, count, sign, magnitude, alpha):
-    """Q[entry_k] += alpha * sign * D / k for the k-th most recent history entry."""
+def apply_delayed(q, hist, size, head, count, sign, magnitude, alpha, toward=False):
+    """Q[entry_k] += alpha * sign * D / k for the k-th most recent history entry; with
+    ``toward``, a step alpha / k towards the goal's value: Q += alpha / k (sign D - Q)."""
     for k in range(1, count + 1):
         entry = hist[(head - k) % size]
-        q[entry] += alpha * sign * magnitude / k
+        if toward:
+            q[entry] += alpha / k * (sign * magnitude - q[entry])
+        else:
+            q[entry] += alpha * sign * magnitude / k
 
 
 @njit(cache=True)

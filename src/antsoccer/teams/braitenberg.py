@@ -53,7 +53,6 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
-from numpy.lib.stride_tricks import as_strided
 
 from antsoccer.config import MAX_TEAM_SIZE
 from antsoccer.errors import ConfigError
@@ -75,7 +74,8 @@ F_TEAM = 48  # LT.TF slots: the per-team state of the tick (LT.TF_*)
 F_DIAG = 64  # 2 x 15 slots: sum and count of immediate rewards per (closest, action)
 F_HEADER = 128
 # delayed reward modes (LearnerConfig.delayed_reward_mode, in DELAYED_MODES order)
-DELAYED_PER_ROBOT, DELAYED_ONCE, DELAYED_TARGET, DELAYED_TERMINAL = range(4)
+DELAYED_PER_ROBOT, DELAYED_ONCE, DELAYED_TARGET, DELAYED_TERMINAL, DELAYED_PER_ROBOT_TARGET = \
+    range(5)
 
 # imem header slots
 (IM_VERSION, IM_NS, IM_ROWS, IM_COLS, IM_HS, IM_NMAX, IM_FREEZE, IM_FORCED, IM_RNG,
@@ -101,9 +101,10 @@ def _blocks(fmem, imem):
     nmax = imem[IM_NMAX]
     ori = imem[IM_OFF_RI]
     orf = imem[IM_OFF_RF]
-    # as_strided, not reshape: a reshape costs ~50 ns, two about 2% of a tick
-    ri = as_strided(imem[ori:ori + nmax * RI], shape=(nmax, RI), strides=(RI * 8, 8))
-    rf = as_strided(fmem[orf:orf + nmax * RF], shape=(nmax, RF), strides=(RF * 8, 8))
+    # reshape, not as_strided: as_strided cannot compile without reference counting
+    # (_nrt=False, the env's batched loops), and a reshape costs only ~2% of a tick
+    ri = imem[ori:ori + nmax * RI].reshape(nmax, RI)
+    rf = fmem[orf:orf + nmax * RF].reshape(nmax, RF)
     return ri, rf, fmem[F_TEAM:F_TEAM + LT.TF], imem[I_TEAM:I_TEAM + LT.TI]
 
 
@@ -169,10 +170,11 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
                                dmode == DELAYED_TARGET)
         for i in range(n_field):
             if learning:
-                if dmode == DELAYED_PER_ROBOT:
+                if dmode in (DELAYED_PER_ROBOT, DELAYED_PER_ROBOT_TARGET):
                     apply_delayed(q, imem[oh + i * hs:oh + (i + 1) * hs], hs,
                                   ri[i, LT.RI_HEAD], ri[i, LT.RI_COUNT], float(js),
-                                  fmem[LT.L_D], fmem[LT.L_ALPHA])
+                                  fmem[LT.L_D], fmem[LT.L_ALPHA],
+                                  dmode == DELAYED_PER_ROBOT_TARGET)
                 elif dmode == DELAYED_TERMINAL and ri[i, LT.RI_PENDING] != 0:
                     QL.watkins_terminal(q, fmem[oe + i * sa:oe + (i + 1) * sa],
                                         ri[i, LT.RI_STATE], ri[i, LT.RI_ACTION],
