@@ -315,9 +315,11 @@ def load_units(out: Path, name: str, seeds: int) -> list[dict]:
     return units
 
 
-def fmt(t) -> str:
+def fmt(t, signed: bool = True) -> str:
+    """mean [low, high]; signed for score-rates, plain for counts and ratios."""
     m, lo, hi = t
-    return f"{m:+.2f} [{lo:+.2f}, {hi:+.2f}]"
+    f = "{:+.2f}" if signed else "{:.2f}"
+    return f"{f.format(m)} [{f.format(lo)}, {f.format(hi)}]"
 
 
 def table_markdown(out: Path, variants, seeds: int) -> str:
@@ -333,11 +335,11 @@ def table_markdown(out: Path, variants, seeds: int) -> str:
         s = summarise(units)
         n = "" if s["seeds"] == seeds else f" ({s['seeds']} seeds)"
         lines.append(
-            f"| `{v.name}`{n} | {v.why} | {fmt(s['empty_last_for'])} | "
+            f"| `{v.name}`{n} | {v.why} | {fmt(s['empty_last_for'], False)} | "
             f"{s['brian_first'][0]:+.2f} → {fmt(s['brian_last'])} "
             f"({s['brian_improved']}/{s['seeds']}) | {fmt(s['eval'])} ({s['eval_min']:+.2f}) | "
             f"{s['market_first_against'][0]:.2f} → {s['market_last_against'][0]:.2f} "
-            f"({fmt(s['market_ratio'])}) |")
+            f"({fmt(s['market_ratio'], False)}) |")
     return "\n".join(lines)
 
 
@@ -404,7 +406,7 @@ def goals_markdown(out: Path, seeds: int) -> str:
     pos = all(x["eval_sr"] > 0 for x in m)
     return "\n".join([
         "| goal | measured (95 % bootstrap interval over seeds) | met |", "|---|---|---|",
-        f"| empty field: >= 10 goals per game over the last 30 | {fmt(e)} | "
+        f"| empty field: >= 10 goals per game over the last 30 | {fmt(e, False)} | "
         f"{verdict(e[1] >= 10, e[2] >= 10)} |",
         f"| BrianTeam stage: last 30 better than first 30 on every seed | "
         f"{s['brian_improved']}/{s['seeds']} seeds | {'**yes**' if every else 'no'} |",
@@ -414,7 +416,8 @@ def goals_markdown(out: Path, seeds: int) -> str:
         f"{verdict(f[1] >= 2.5, f[2] >= 2.5)} |",
         f"| ... and positive on every training seed | worst seed {s['eval_min']:+.2f} | "
         f"{'**yes**' if pos else 'no'} |",
-        f"| MarketTeam stage: goals against, last 30 <= half of first 30 | ratio {fmt(r)} | "
+        f"| MarketTeam stage: goals against, last 30 <= half of first 30 | ratio "
+        f"{fmt(r, False)} | "
         f"{verdict(r[2] <= 0.5, r[1] <= 0.5)} |"])
 
 
