@@ -332,8 +332,11 @@ def test_history_ring_and_delayed_reward():
 
 def test_config_defaults_and_aliases():
     c = LearnerConfig()
-    assert (c.exploration_k, c.grid_rows, c.grid_cols, c.history_size) == (0.7, 3, 3, 10)
+    assert (c.exploration_k, c.grid_rows, c.grid_cols, c.history_size) == (0.6, 3, 3, 10)
     assert (c.immediate_reward, c.delayed_reward, c.n_states) == (1.0, 10.0, 81)
+    assert (c.alpha, c.exploration_tau_s, c.step_size) == (0.01, 3.0, "counted")
+    assert (c.immediate_reward_mode, c.delayed_reward_mode) == ("progress", "per_robot")
+    assert c.redecide_on_state_change is False
     c2 = c.with_params(["K=0.6", "GD=4x2", "HS=5", "I=2", "D=20", "lambda=0.5",
                         "replacing_traces=false"])
     assert (c2.exploration_k, c2.grid_rows, c2.grid_cols, c2.history_size) == (0.6, 4, 2, 5)

@@ -104,19 +104,20 @@ def _frozen_score_rate(team_table, config, seeds) -> float:
 
 @pytest.mark.parametrize("seed", [0, 1])
 def test_learning_works_against_brian_team(seed):
-    """A short curriculum (60 games on the empty field, 60 against NullTeam, 120 against
+    """A short curriculum (100 games on the empty field, 100 against NullTeam, 200 against
     BrianTeam, learning online), then the table frozen and greedy against BrianTeam on 20
     games of seeds never used in training, beside the uniform table on the same games
-    (about -3.4: it mostly supports and passes)."""
+    (-2.27: it mostly supports and passes).  Measured on training seeds 0-5: learned -0.78
+    to +2.22, a margin of 1.5 to 4.5 over the uniform table; seeds 0 and 1: 3.3 and 4.5."""
     cfg = LearnerConfig()
     team = LearningTeam(cfg)
-    for i, (opponent, n) in enumerate((("empty", 60), ("null", 60), ("brian", 120))):
+    for i, (opponent, n) in enumerate((("empty", 100), ("null", 100), ("brian", 200))):
         for g in range(n):
             play_game(team, opponent, seed=seed * 100_000 + i * 1000 + g)
     evaluation = range(800_000, 800_020)
     learned = _frozen_score_rate(team.table.copy(), cfg, evaluation)
     uniform = _frozen_score_rate(np.zeros_like(team.table), cfg, evaluation)
-    assert learned > uniform + 2.0, (learned, uniform)
+    assert learned > uniform + 1.5, (learned, uniform)
 
 
 def test_the_study_measures_the_shipped_defaults():

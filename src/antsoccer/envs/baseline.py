@@ -62,6 +62,8 @@ class BaselineConfig:
     reward_scale: float = 0.1  #: PPO sees the paper's rewards times this
     eval_games: int = 50  #: frozen evaluation games of each learner
     eval_seed: int = 100_000  #: first evaluation seed
+    ppo: int = 1  #: 1: train PPO too; 0: only the tabular learner and the fixed policy
+    #: (no stable-baselines3 needed)
     threads: int = 1  #: torch threads
     out: str = ""  #: output folder (default runs/baseline-<opponent>-<games>g-s<seed>[-vector])
 
@@ -332,17 +334,21 @@ def run(cfg: BaselineConfig) -> dict:
     out = Path(cfg.out or Path("runs") / cfg.run_name())
     out.mkdir(parents=True, exist_ok=True)
     (out / "config.json").write_text(json.dumps(asdict(cfg), indent=2) + "\n")
-    model, ppo_train, ppo_s = train_ppo(cfg)
-    model.save(out / "ppo")
-    ppo_eval, ppo_act = eval_ppo(model, cfg)
+    learners = []
+    if cfg.ppo:
+        model, ppo_train, ppo_s = train_ppo(cfg)
+        model.save(out / "ppo")
+        ppo_eval, ppo_act = eval_ppo(model, cfg)
+        learners.append((f"PPO (SB3), {cfg.observation} observation", ppo_train, ppo_eval,
+                         ppo_act, ppo_s))
     team, tab_train, tab_s = train_tabular(cfg)
     tab_eval, tab_act = eval_tabular(team, cfg)
     fixed_eval, fixed_act = eval_tabular(team, cfg, forced_action=0)
+    learners += [("tabular Q(lambda) (built-in learning team)", tab_train, tab_eval, tab_act,
+                  tab_s),
+                 ("fixed: everyone attacks (no learning)", None, fixed_eval, fixed_act, 0.0)]
     rows = []
-    for name, tr, ev, act, s in (
-            (f"PPO (SB3), {cfg.observation} observation", ppo_train, ppo_eval, ppo_act, ppo_s),
-            ("tabular Q(lambda) (built-in learning team)", tab_train, tab_eval, tab_act, tab_s),
-            ("fixed: everyone attacks (no learning)", None, fixed_eval, fixed_act, 0.0)):
+    for name, tr, ev, act, s in learners:
         rows.append({"name": name, "train": summary(tr) if tr else None, "eval": summary(ev),
                      "seconds": s, "last100": float(rates(tr)[-100:].mean()) if tr else None,
                      "actions": [float(x) for x in act], "train_games": tr, "eval_games": ev})
@@ -350,7 +356,7 @@ def run(cfg: BaselineConfig) -> dict:
     plot({r["name"]: rates(r["train_games"]) for r in rows if r["train_games"]},
          out / "scorerate.png",
          f"score-rate vs {cfg.opponent}, {cfg.games} training games each (seed {cfg.seed})",
-         reference=rows[2]["eval"]["score_rate"])
+         reference=rows[-1]["eval"]["score_rate"])
     md = table(rows)
     (out / "table.md").write_text(md + "\n")
     print(md)
