@@ -121,6 +121,30 @@ def choose(q, s, n_actions, eps, rng, slot):
 # -- learning -------------------------------------------------------------------------
 
 
+@njit(cache=True, inline="always")
+def _traced_step(q, e, s, a, delta, alpha, replacing, n_actions, visits, counted, decay):
+    """Mark (s, a) in the traces, count its visit, move every traced entry by its step
+    size times delta, then decay the traces by ``decay`` (0: clear them)."""
+    if replacing:
+        base = s * n_actions
+        for b in range(n_actions):
+            e[base + b] = 0.0
+        e[base + a] = 1.0
+    else:
+        e[s * n_actions + a] += 1.0
+    visits[s * n_actions + a] += 1.0
+    ad = alpha * delta
+    for i in range(q.shape[0]):
+        ei = e[i]
+        if ei != 0.0:
+            if counted and visits[i] * alpha < 1.0:
+                q[i] += delta * ei / max(visits[i], 1.0)
+            else:
+                q[i] += ad * ei
+            ei *= decay
+            e[i] = ei if ei > 1e-12 else 0.0
+
+
 @njit(cache=True)
 def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_actions,
                    visits, counted, gap):
@@ -141,25 +165,8 @@ def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_action
     delta = r + gamma * best - q[s * n_actions + a]
     if gap != 0.0:
         delta -= gap * (max_q(q, s, n_actions) - q[s * n_actions + a])
-    if replacing:
-        base = s * n_actions
-        for b in range(n_actions):
-            e[base + b] = 0.0
-        e[base + a] = 1.0
-    else:
-        e[s * n_actions + a] += 1.0
     decay = gamma * lam if greedy_next else 0.0
-    visits[s * n_actions + a] += 1.0
-    ad = alpha * delta
-    for i in range(q.shape[0]):
-        ei = e[i]
-        if ei != 0.0:
-            if counted and visits[i] * alpha < 1.0:
-                q[i] += delta * ei / max(visits[i], 1.0)
-            else:
-                q[i] += ad * ei
-            ei *= decay
-            e[i] = ei if ei > 1e-12 else 0.0
+    _traced_step(q, e, s, a, delta, alpha, replacing, n_actions, visits, counted, decay)
     return delta
 
 
@@ -168,22 +175,7 @@ def watkins_terminal(q, e, s, a, r, alpha, replacing, n_actions, visits, counted
     """The last step of an episode: (s, a) earned r and nothing follows (no bootstrap).
     delta = r - Q(s, a); the traces carry it back, then are cleared.  Returns delta."""
     delta = r - q[s * n_actions + a]
-    if replacing:
-        base = s * n_actions
-        for b in range(n_actions):
-            e[base + b] = 0.0
-        e[base + a] = 1.0
-    else:
-        e[s * n_actions + a] += 1.0
-    visits[s * n_actions + a] += 1.0
-    for i in range(q.shape[0]):
-        ei = e[i]
-        if ei != 0.0:
-            if counted and visits[i] * alpha < 1.0:
-                q[i] += delta * ei / max(visits[i], 1.0)
-            else:
-                q[i] += alpha * delta * ei
-            e[i] = 0.0
+    _traced_step(q, e, s, a, delta, alpha, replacing, n_actions, visits, counted, 0.0)
     return delta
 
 
