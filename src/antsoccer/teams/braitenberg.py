@@ -40,6 +40,7 @@ fmem float64:
   [F_TEAM, +LT.TF)       per-team state of the tick (``learner_tick.TF_*``)
   [F_DIAG, +30)          immediate rewards per (closest, action): sums, then counts
   [imem[IM_OFF_Q], +S*A)        the Q table, entry s * 5 + a
+  [imem[IM_OFF_N], +S*A)        visit counts of the entries (the count-based step size)
   [imem[IM_OFF_E], +NMAX*S*A)   eligibility traces, one block of S*A per robot
   [imem[IM_OFF_RF], +NMAX*RF)   per-robot floats, [NMAX, RF] (``learner_tick.RF_*``)
 imem int64:
@@ -64,7 +65,7 @@ from antsoccer.sim.sensing import team_range, time_ms
 from antsoccer.sim.state import I_TICK
 from antsoccer.teams import learner_tick as LT
 
-LAYOUT_VERSION = 2
+LAYOUT_VERSION = 3  # 3: the visit counts after the Q table
 N_ACT = QL.N_ACTIONS
 NMAX = MAX_TEAM_SIZE  # robots a memory can serve (any team size up to this)
 
