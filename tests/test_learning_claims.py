@@ -131,3 +131,41 @@ def test_the_study_measures_the_shipped_defaults():
     assert A._config(A.VARIANTS[0].changes).alpha == 0.05  # the first implementation
     assert set(A.EVAL_SEEDS).isdisjoint(
         A.game_seed("ablation", s, i) for s in range(8) for i in range(1200))
+
+
+def test_study_refuses_bad_input_in_one_line():
+    import subprocess
+    import sys
+
+    for args in (["--seeds", "0"], ["--workers", "100000"],
+                 ["--only", "none", "--variant", "x:nope:K=1"]):
+        out = subprocess.run([sys.executable, "-m", "antsoccer.experiments.ablation", *args],
+                             capture_output=True, text=True, timeout=120)
+        assert out.returncode == 2, out.stderr
+        assert "Traceback" not in out.stderr
+        assert len(out.stderr.strip().splitlines()) == 1, out.stderr
+
+
+def test_study_doc_tables_come_from_the_stored_units(tmp_path):
+    """write_doc fills the marked blocks from unit files (synthetic here: no games)."""
+    from antsoccer.experiments import ablation as A
+
+    units = tmp_path / "units"
+    units.mkdir()
+    rng = np.random.default_rng(0)
+    for s in range(3):
+        games = []
+        for _opp, n in A.STAGES:
+            games += [[int(rng.integers(0, 12)), int(rng.integers(0, 4))] for _ in range(n)]
+        u = {"variant": "defaults", "seed": s, "changes": A.DEFAULT, "games": games,
+             "eval_brian": [[3, 1]] * len(A.EVAL_SEEDS)}
+        (units / f"defaults-{s}.json").write_text(json.dumps(u))
+    doc = tmp_path / "learning.md"
+    doc.write_text("intro\n<!-- study:goals -->\nold\n<!-- /study:goals -->\n"
+                   "<!-- study:path -->\n<!-- /study:path -->\nend\n")
+    A.write_doc(doc, tmp_path, 3)
+    text = doc.read_text()
+    assert "old" not in text and text.startswith("intro\n") and text.endswith("end\n")
+    assert "| empty field: >= 10 goals per game over the last 30 |" in text
+    assert "+1.50 [+1.50, +1.50]" in text  # the frozen games: 3-1, score-rate 1.5
+    assert "`defaults` (3 seeds)" not in text and "`defaults`" in text

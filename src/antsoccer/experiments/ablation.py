@@ -29,7 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
+from antsoccer import limits
 from antsoccer.config import MatchConfig, RulesConfig
+from antsoccer.errors import ConfigError
 from antsoccer.experiments.curriculum import game_seed
 from antsoccer.learning.score import score_rate
 from antsoccer.training import play_game
@@ -129,7 +131,7 @@ def parse_variant(text: str) -> Variant:
     name, base, changes = (text.split(":", 2) + ["", ""])[:3]
     known = {v.name: v for v in VARIANTS}
     if base not in known:
-        raise SystemExit(f"unknown base variant {base!r}; known: {', '.join(known)}")
+        raise ConfigError(f"unknown base variant {base!r}; known: {', '.join(known)}")
     d = dict(known[base].changes)
     for item in filter(None, changes.split(",")):
         k, _, v = item.partition("=")
@@ -438,14 +440,21 @@ def write_doc(path: Path, out: Path, seeds: int) -> None:
     path.write_text(text)
 
 
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line and exit code 2, as the antsoccer command does
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m antsoccer.experiments.ablation",
-                                 description=__doc__.split("\n\n")[0])
-    ap.add_argument("--seeds", type=int, default=8, help="training seeds 0..N-1 (default 8)")
+    ap = _Parser(prog="python -m antsoccer.experiments.ablation",
+                 description=__doc__.split("\n\n")[0])
+    ap.add_argument("--seeds", type=limits.bounded_int(1, limits.MAX_SEEDS, "a seed count"),
+                    default=8, help="training seeds 0..N-1 (default 8)")
     ap.add_argument("--out", default="runs/ablation", help="unit files go here")
     ap.add_argument("--only", nargs="*", help="variant names to run (default: all; none: "
                     "only the --variant ones)")
-    ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--workers", type=limits.workers, default=limits.cpu_count(),
+                    help="worker processes (default: one per core)")
     ap.add_argument("--fixed", action="store_true", help="also the fixed-policy ceiling")
     ap.add_argument("--variant", action="append", default=[], metavar="NAME:BASE:K=V,...",
                     help="an extra variant: BASE's changes plus these")
@@ -454,7 +463,10 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     out = Path(a.out)
     (out / "units").mkdir(parents=True, exist_ok=True)
-    extra = [parse_variant(t) for t in a.variant]
+    try:
+        extra = [parse_variant(t) for t in a.variant]
+    except ConfigError as exc:
+        ap.error(str(exc))
     variants = [v for v in VARIANTS if not a.only or v.name in a.only] + extra
     jobs = [(v, s, out) for v in variants for s in range(a.seeds)
             if not _unit_path(out, v.name, s).exists()]
