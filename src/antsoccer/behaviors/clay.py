@@ -26,7 +26,7 @@ from __future__ import annotations
 import numpy as np
 from numba.extending import register_jitable
 
-from antsoccer.sim.fdlibm import atan2, sincos
+from antsoccer.sim.fdlibm import sincos
 from antsoccer.sim.vec import (
     PI,
     best_turn,
@@ -36,7 +36,6 @@ from antsoccer.sim.vec import (
     sett,
     vadd,
     vec,
-    vlen,
 )
 
 #: TeamBots ``Units.HUGE``: the float literal 99999999999999f, widened to double.
@@ -222,54 +221,6 @@ REBUILT_ZERO = rebuild(ZERO)
 
 
 @register_jitable
-def avoid_lean(obs, n, sphere, safety):
-    """:func:`avoid` of rows built from their components (angle = atan2(y, x), as surface
-    vectors are), whose column 3 may be unset: angles are computed only for the
-    obstacles inside ``sphere``; those beyond it add zero-length terms (see above)."""
-    ax = 0.0
-    ay = 0.0
-    max_mag = 0.0
-    for i in range(n):
-        r = obs[i, 2]
-        if r < safety:
-            m = -1.0 * HUGE
-        elif r < sphere:
-            m = -1.0 * (sphere - r) / (sphere - safety)
-        else:
-            continue  # m = 0: a zero-length term
-        s, c = sincos(atan2(obs[i, 1], obs[i, 0]))  # jsetr(o, m): m*cos t, m*sin t
-        if abs(m) > max_mag:
-            max_mag = abs(m)
-        ax = ax + m * c
-        ay = ay + m * s
-    if vlen(ax, ay) > 1.0:  # the sum's angle, re-derived by the last vadd (its r > 0)
-        ax, ay = setr_xy(atan2(ay, ax), max_mag)
-    return vec(ax, ay)
-
-
-@register_jitable
-def swirl_vv_lean(o, ref_t, sphere, safety):
-    """:func:`swirl_vv` of obstacle o for a reference of angle ref_t, with one sincos
-    instead of two (sett's components are replaced by jsetr's) and none for a zero
-    result (0.0 + -0.0 = +0.0, so any zero-length swirl rebuilds to REBUILT_ZERO)."""
-    delta = -best_turn(ref_t, o[3])
-    if not abs(delta) < PI / 2:
-        return REBUILT_ZERO
-    ang = normalize_rad(o[3] - PI / 2) if delta < 0.0 else normalize_rad(o[3] + PI / 2)
-    r = o[2]  # sett keeps the length
-    if r < safety:
-        m = 1.0
-    elif r < sphere:
-        m = (sphere - r) / (sphere - safety)
-    else:
-        m = 0.0
-    if m == 0.0:
-        return REBUILT_ZERO
-    x, y = setr_xy(ang, m)
-    return vec(0.0 + x, 0.0 + y)  # rebuild(vadd(ZERO, s))
-
-
-@register_jitable
 def weighted_add_xy(ax, ay, w, v):
     """The components of :func:`weighted_add` (acc, w, v) for acc = (ax, ay) started at
     ZERO; a term of length 0 is skipped (see above; v's angle is finite)."""
@@ -314,8 +265,10 @@ def weighted_add_sc(ax, ay, w, v, t0, s0, c0):
 
 @register_jitable
 def swirl_vv_sc(o, ref_t, sphere, safety):
-    """(:func:`swirl_vv_lean`, t, sin t, cos t) with t the angle it was built along (nan
-    for the zero result)."""
+    """(:func:`swirl_vv` of obstacle o for a reference of angle ref_t, t, sin t, cos t),
+    bit for bit, with t the angle it was built along: one sincos instead of two (sett's
+    components are replaced by jsetr's) and none for a zero result (0.0 + -0.0 = +0.0,
+    so any zero-length swirl rebuilds to REBUILT_ZERO; t is nan then)."""
     delta = -best_turn(ref_t, o[3])
     if not abs(delta) < PI / 2:
         return REBUILT_ZERO, np.nan, 0.0, 0.0

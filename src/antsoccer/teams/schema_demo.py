@@ -24,12 +24,10 @@ from antsoccer.behaviors.clay import (
     HUGE,
     average_vv,
     avoid,
-    avoid_lean,
     jsetr,
     linear_attraction,
     sincos_as,
     swirl_vv,
-    swirl_vv_lean,
     swirl_vv_sc,
     unit_along_sc,
     weighted_add_sc,
@@ -48,7 +46,6 @@ from antsoccer.sim.sensing import (
     ego_their_goal,
     ego_their_goal_xy,
     player_number,
-    sense_mates,
     sense_robots,
     side_of,
     team_range,
@@ -93,47 +90,6 @@ def steer(st, ph, k, mates, opps):
     return weighted_sum2(0.8, av, 1.0, linear_attraction(ss, 0.0, 0.0))
 
 
-@njit(cache=True)
-def steer_lean(st, ph, k, mates):
-    """:func:`steer`, bit for bit, computing only the angles that are read (``x if r > 0
-    else old`` keeps TeamBots' zero-length rule) and sensing teammates only where Avoid
-    reads them (opponents never)."""
-    bx, by = ego_ball_xy(st, k)
-    ogx, ogy = ego_our_goal_xy(st, ph, k)
-    tgx, tgy = ego_their_goal_xy(st, ph, k)
-    if not behind_ball((bx, by), (tgx, tgy)):  # it reads the x components only
-        b = vec(bx, by)
-        # h = average_vv(og, b): vadd, whose old angle is og's, then jsetr(s, r / 2)
-        sx = ogx + bx
-        sy = ogy + by
-        sr = vlen(sx, sy)
-        hx, hy = setr_xy(atan2(sy, sx) if sr > 0.0 else atan2(ogy, ogx), sr * 0.5)
-        h = vec(hx, hy)
-        n_m = sense_mates(st, ph, k, mates, False)  # avoid_lean computes the angles it needs
-        x, y = weighted_add_xy(0.0, 0.0, 0.8, avoid_lean(mates, n_m, AVOID_SPHERE,
-                                                          AVOID_SAFETY))
-        x, y = weighted_add_xy(x, y, 1.2, swirl_vv_lean(b, h[3], SWIRL_SPHERE, SWIRL_SAFETY))
-        x, y = weighted_add_xy(x, y, 1.0, linear_attraction(h, 0.0, 0.0))
-        return vec(x, y)
-    if player_number(ph, k) == 0:
-        x, y = weighted_add_xy(0.0, 0.0, 1.0, linear_attraction(vec(bx, by), 0.0, 0.0))
-        x, y = weighted_add_xy(x, y, 1.2, linear_attraction(vec(ogx, ogy), BACK_CZ, BACK_DZ))
-        return vec(x, y)
-    # v_SweetSpot_r: vadd(jsetr(vsub(vec(b), tg), R), b); vec(b) has ego_ball's angle
-    qx = bx - tgx
-    qy = by - tgy
-    qt = atan2(qy, qx) if vlen(qx, qy) > 0.0 else atan2(by, bx)
-    jx, jy = setr_xy(qt, R)
-    ssx = jx + bx
-    ssy = jy + by
-    ssr = vlen(ssx, ssy)
-    ss = (ssx, ssy, ssr, atan2(ssy, ssx) if ssr > 0.0 else qt)
-    n_m = sense_mates(st, ph, k, mates, False)
-    x, y = weighted_add_xy(0.0, 0.0, 0.8, avoid_lean(mates, n_m, AVOID_SPHERE, AVOID_SAFETY))
-    x, y = weighted_add_xy(x, y, 1.0, linear_attraction(ss, 0.0, 0.0))
-    return vec(x, y)
-
-
 NMAX = 11  # robots a side
 
 
@@ -174,10 +130,11 @@ def pair_angles(st, ph, side, out):
 
 @njit(cache=True)
 def avoid_mates_sc(st, ph, k, sphere, safety, angles, n_angles):
-    """``avoid_lean(mates, sense_mates(st, ph, k, mates, False), sphere, safety)`` in one
-    pass over the teammates, each surface vector's sine and cosine reused where its
-    rebuilt angle is the same; returns (avoid vector, t, sin t, cos t), t the angle the
-    capped sum was rescaled along (nan when not capped).  The offsets' angles come from
+    """:func:`~antsoccer.behaviors.clay.avoid` of the teammates' surface vectors, bit for
+    bit, in one pass over the teammates (angles only for those inside ``sphere``), each
+    surface vector's sine and cosine reused where its rebuilt angle is the same; returns
+    (avoid vector, t, sin t, cos t), t the angle the capped sum was rescaled along (nan
+    when not capped).  The offsets' angles come from
     :func:`pair_angles` (``angles``, of a team of ``n_angles``; 0: none)."""
     ax = 0.0
     ay = 0.0
@@ -224,9 +181,11 @@ def avoid_mates_sc(st, ph, k, sphere, safety, angles, n_angles):
 
 @njit(cache=True)
 def steer_sc(st, ph, k, angles, n_angles):
-    """:func:`steer_lean`, bit for bit, reusing sines and cosines where Clay's rebuilt
-    angles come out the same (see :mod:`antsoccer.behaviors.clay`), with the teammate
-    offsets' angles of :func:`pair_angles` (n_angles = 0: none)."""
+    """:func:`steer`, bit for bit, computing only the angles that are read (``x if r > 0
+    else old`` keeps TeamBots' zero-length rule), sensing teammates only where Avoid reads
+    them (opponents never), and reusing sines and cosines where Clay's rebuilt angles come
+    out the same (see :mod:`antsoccer.behaviors.clay`), with the teammate offsets' angles
+    of :func:`pair_angles` (n_angles = 0: none)."""
     bx, by = ego_ball_xy(st, k)
     ogx, ogy = ego_our_goal_xy(st, ph, k)
     tgx, tgy = ego_their_goal_xy(st, ph, k)
