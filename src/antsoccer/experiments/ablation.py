@@ -40,6 +40,7 @@ STAGES = (("empty", 300), ("null", 300), ("brian", 300), ("market", 300))
 #: evaluation game seeds: fixed before any result was seen, disjoint from training seeds
 EVAL_SEEDS = tuple(900_000_000 + i for i in range(50))
 WINDOW = 30  #: games at each end of a stage compared (first vs last)
+MATCH = MatchConfig(rules=RulesConfig(length_s=120.0))  #: the paper's two-minute games
 
 
 @dataclass(frozen=True)
@@ -145,7 +146,7 @@ def _config(changes: dict):
     return LearnerConfig().with_(**{**STUDY_BASE, **changes})
 
 
-def _play(team, opponent: str, seed: int, match: MatchConfig):
+def _play(team, opponent: str, seed: int, match: MatchConfig = MATCH):
     r = play_game(team, opponent, seed=seed, config=match)
     return int(r.west_goals), int(r.east_goals)
 
@@ -155,7 +156,6 @@ def run_unit(variant: Variant, seed: int) -> dict:
     from antsoccer.teams.braitenberg import LearningTeam
 
     cfg = _config(variant.changes)
-    match = MatchConfig(rules=RulesConfig(length_s=120.0))
     team = LearningTeam(cfg)
     t0 = time.perf_counter()
     games = []
@@ -165,13 +165,13 @@ def run_unit(variant: Variant, seed: int) -> dict:
     for opponent, n in STAGES:
         counts = np.zeros(5, np.int64)
         for _ in range(n):
-            games.append(_play(team, opponent, game_seed("ablation", seed, index), match))
+            games.append(_play(team, opponent, game_seed("ablation", seed, index)))
             counts += team.stats()["action_counts"]
             index += 1
         after[opponent] = team.table.copy()
         mix[opponent] = counts.tolist()
     frozen = LearningTeam(cfg.with_(exploration_k=0.0), after["brian"], freeze=True)
-    evaluation = [_play(frozen, "brian", s, match) for s in EVAL_SEEDS]
+    evaluation = [_play(frozen, "brian", s) for s in EVAL_SEEDS]
     return {"variant": variant.name, "seed": seed, "changes": variant.changes,
             "games": games, "eval_brian": evaluation, "wall_s": time.perf_counter() - t0,
             "action_counts": mix, "tables": {k: v.tolist() for k, v in after.items()}}
@@ -182,11 +182,10 @@ def fixed_policy(action: int | None) -> list:
     ``action`` (0..4), or the uniform table (None: ties broken at random)."""
     from antsoccer.teams.braitenberg import LearningTeam
 
-    match = MatchConfig(rules=RulesConfig(length_s=120.0))
     cfg = _config({**DEFAULT, "exploration_k": 0.0,
                    "forced_action": -1 if action is None else action})
     team = LearningTeam(cfg, freeze=True)
-    return [_play(team, "brian", s, match) for s in EVAL_SEEDS]
+    return [_play(team, "brian", s) for s in EVAL_SEEDS]
 
 
 def closest_policy(actions: tuple) -> tuple[str, list]:
@@ -201,8 +200,7 @@ def closest_policy(actions: tuple) -> tuple[str, list]:
     for s in range(cfg.n_states):
         q[s, actions[decode(s)[1]]] = 1.0
     team = LearningTeam(cfg, q, freeze=True)
-    match = MatchConfig(rules=RulesConfig(length_s=120.0))
-    return "".join("ASDCF"[a] for a in actions), [_play(team, "brian", s, match)
+    return "".join("ASDCF"[a] for a in actions), [_play(team, "brian", s)
                                                   for s in EVAL_SEEDS]
 
 
@@ -224,8 +222,7 @@ def repaired(args) -> float:
         if decode(s)[1] in fix:
             q[s, 0] = q[s].max() + 1.0
     team = LearningTeam(_config({**u["changes"], "exploration_k": 0.0}), q, freeze=True)
-    match = MatchConfig(rules=RulesConfig(length_s=120.0))
-    g = np.asarray([_play(team, "brian", s, match) for s in EVAL_SEEDS], dtype=np.float64)
+    g = np.asarray([_play(team, "brian", s) for s in EVAL_SEEDS], dtype=np.float64)
     return float(score_rate(g[:, 0], g[:, 1]).mean())
 
 
