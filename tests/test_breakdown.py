@@ -49,9 +49,12 @@ def test_breakdown_rows_and_table(capsys):
     row = breakdown.measure_breakdown("brian", "gotoball", seed=1, repeats=2, cfg=CFG)
     assert row["mismatches"] == 0
     assert row["ticks"] == CFG.rules.n_ticks
-    for key in ("game_us_per_tick", "physics_us_per_tick", "west_us_per_team_tick",
-                "east_us_per_team_tick"):
+    for key in ("game_us_per_tick", "physics_us_per_tick", "west_us_per_team_tick"):
         assert row[key] > 0.0, key
+    # GoToBall's decision costs about as much as putting a state back, so on a loaded
+    # machine the difference of two minima can be nil: never negative, never more than
+    # the whole game.
+    assert 0.0 <= row["east_us_per_team_tick"] < row["game_us_per_tick"]
     row["game_x_reference"] = row["physics_x_reference"] = 1.0
     teams = breakdown.team_costs([row])
     assert [t["team"] for t in teams] == sorted(["brian", "gotoball"], key=lambda n: -row[
