@@ -7,6 +7,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from antsoccer.config import MatchConfig, RulesConfig
 from antsoccer.errors import ConfigError, FileFormatError
@@ -90,6 +92,30 @@ def test_state_of_counts_the_robot_itself_only_in_the_cell():
     # the robot sees nobody on the first tick: only itself counts
     assert S.decode(S.state_of(0.0, 0.0, team2, 3, 1, False, opps2, 2, L, W, 3, 3)) == \
         (4, S.ME, S.EQUAL)
+
+
+_coord = st.floats(-1.6, 1.6, allow_nan=False)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(_coord, _coord), min_size=1, max_size=5),
+       st.lists(st.tuples(_coord, _coord), max_size=5), _coord, _coord, st.booleans(),
+       st.sampled_from([(2, 2), (3, 3), (4, 4), (2, 5)]))
+def test_state_from_picture_is_state_of(team_xy, opps_xy, bx, by, see, grid):
+    """The learner's per-tick picture (distances and cells once a tick) gives every robot
+    exactly the state state_of computes from positions, ties and borders included."""
+    rows, cols = grid
+    team = np.zeros((len(team_xy), 4))
+    team[:, :2] = team_xy
+    opps = np.zeros((max(len(opps_xy), 1), 4))
+    opps[:len(opps_xy), :2] = np.reshape(opps_xy, (-1, 2))
+    S.fill_picture(team, len(team_xy), bx, by, L, W, rows, cols)
+    S.fill_picture(opps, len(opps_xy), bx, by, L, W, rows, cols)
+    ball_cell = S.cell_of(bx, by, L, W, rows, cols)
+    for me in range(len(team_xy)):
+        assert S.state_from_picture(ball_cell, team, len(team_xy), me, see, opps,
+                                    len(opps_xy)) == S.state_of(
+            bx, by, team, len(team_xy), me, see, opps, len(opps_xy), L, W, rows, cols)
 
 
 def _states_after_one_tick(side, robots_own, opps_own):

@@ -213,7 +213,7 @@ class GameBatch:
             opps=np.zeros((G, rows, 4)))
         D = c.vector_size if c.observation == "vector" else 1
         self.S = K.AgentBatch(
-            team=np.zeros((G, rows, 2)), opp=np.zeros((G, rows, 2)),
+            team=np.zeros((G, rows, 4)), opp=np.zeros((G, rows, 4)),
             gf=np.zeros((G, K.GF)), gi=np.zeros((G, K.GI), np.int64),
             ri=np.zeros((G, nf, K.RI), np.int64), rf=np.zeros((G, nf, K.RF)),
             act_in=np.zeros((G, nf), np.int64), raw_in=np.zeros((G, nf, 3)),

@@ -106,6 +106,44 @@ def state_of(bx, by, team, n_team, me, see_others, opps, n_opps, half_length, ha
     return encode(cell, closest_code(d_me, d_mate, d_opp), dominance_code(ours, theirs))
 
 
+@njit(cache=True)
+def fill_picture(rows_xy, n, bx, by, half_length, half_width, rows, cols):
+    """Columns 2 and 3 of rows_xy[:n] (float64[>=n, >=4], own-frame (x, y) in columns 0
+    and 1): each robot's centre distance to the ball (m) and its cell (as a float), the
+    quantities :func:`state_of` derives for every robot of a team, computed once a tick
+    for :func:`state_from_picture`."""
+    for i in range(n):
+        x = rows_xy[i, 0]
+        y = rows_xy[i, 1]
+        rows_xy[i, 2] = math.hypot(x - bx, y - by)
+        rows_xy[i, 3] = float(cell_of(x, y, half_length, half_width, rows, cols))
+
+
+@njit(cache=True)
+def state_from_picture(ball_cell, team, n_team, me, see_others, opps, n_opps):
+    """:func:`state_of`, bit for bit, from rows filled by :func:`fill_picture` (team and
+    opps: (x, y, distance to the ball, cell)) and the ball's cell: the same distances
+    compared in the same order, so the same state."""
+    d_me = team[me, 2]
+    cell = float(ball_cell)
+    ours = 1 if team[me, 3] == cell else 0
+    d_mate = math.inf
+    d_opp = math.inf
+    theirs = 0
+    if see_others:
+        for i in range(n_team):
+            if i == me:
+                continue
+            d_mate = min(d_mate, team[i, 2])
+            if team[i, 3] == cell:
+                ours += 1
+        for i in range(n_opps):
+            d_opp = min(d_opp, opps[i, 2])
+            if opps[i, 3] == cell:
+                theirs += 1
+    return encode(ball_cell, closest_code(d_me, d_mate, d_opp), dominance_code(ours, theirs))
+
+
 def n_states(rows: int, cols: int) -> int:
     return rows * cols * 9
 

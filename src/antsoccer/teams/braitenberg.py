@@ -158,7 +158,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
     ri, rf, tf, ti = _blocks(fmem, imem)
 
     # the team's picture and the last tick's events (shared with the environments)
-    js = LT.sense(st, ph, side, first, n, fmem, mates, opps, tf, ti, ri, rf)
+    js = LT.sense(st, ph, side, first, n, fmem, mates, opps, tf, ti, ri, rf, rows, cols)
     goalie_i = n - 1
     n_field = n - 1
 
@@ -192,7 +192,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
 
     for i in range(n):
         k = first + i
-        s_now = LT.robot_state(st, ph, i, n, mates, opps, tf, ti, rows, cols)
+        s_now = LT.robot_state(st, i, n, mates, opps, ti)
         if i != goalie_i and LT.decision_due(fmem, ri, i, s_now, t_ms, js):
             if forced >= 0:
                 a2 = forced

@@ -25,7 +25,8 @@ Layouts (one for both callers):
 - ``tf`` float64[>= TF] / ``ti`` int64[>= TI]: per-team state of this tick (slots
   ``TF_*`` / ``TI_*``), likewise a view for the team, the first slots of the env's
   ``gf`` / ``gi``.
-- ``mates`` float64[>= n, >= 2] / ``opps`` float64[>= n_o, >= 2]: own-frame positions (m).
+- ``mates`` float64[>= n, >= 4] / ``opps`` float64[>= n_o, >= 4]: own-frame positions (m),
+  distances to the ball (m) and cells (the picture of :func:`sense`).
 
 The per-robot steps are inlined into their callers (``inline="always"``): as calls they
 cost the learning team ~6% of its speed.
@@ -45,7 +46,7 @@ from numba import njit
 from antsoccer.behaviors import actions as A
 from antsoccer.learning.config import DELAYED_MODES
 from antsoccer.learning.rewards import REWARD_MODES, action_reward, touch_events
-from antsoccer.learning.state import state_of
+from antsoccer.learning.state import cell_of, fill_picture, state_from_picture
 from antsoccer.sim.sensing import (
     can_kick,
     ego_ball_xy,
@@ -81,9 +82,10 @@ RF = 3
 # ball (own frame, m), its distance to the opponent goal (m), the ball on the last tick
 TF_BX, TF_BY, TF_DIST, TF_PREV_BX, TF_PREV_BY = range(5)
 TF = 5
-# opponents seen, the last toucher seen (-1 none), just_scored (+1 for, -1 against, 0)
-TI_NO, TI_PREV_LT, TI_JS = range(3)
-TI = 3
+# opponents seen, the last toucher seen (-1 none), just_scored (+1 for, -1 against, 0),
+# the ball's cell
+TI_NO, TI_PREV_LT, TI_JS, TI_CELL = range(4)
+TI = 4
 
 BALL_JUMP = 0.1  # m in one tick: only a reset moves the ball this far (max 0.025 m/tick)
 
@@ -133,11 +135,13 @@ def new_game(ri, rf):
 
 
 @njit(cache=True)
-def sense(st, ph, side, first, n, lp, mates, opps, tf, ti, ri, rf):
+def sense(st, ph, side, first, n, lp, mates, opps, tf, ti, ri, rf, rows, cols):
     """The start of a tick: the team's picture and the last tick's events.
 
-    Fills mates[:n] (every robot's own position), opps[:n_o] (seen from the first robot),
-    ``tf[TF_BX, TF_BY, TF_DIST]``, ``ti[TI_NO, TI_JS]``; notes touches in each field
+    Fills mates[:n] (every robot's own position, its distance to the ball and its cell of
+    the rows x cols grid: :func:`~antsoccer.learning.state.fill_picture`), opps[:n_o]
+    (likewise, seen from the first robot), ``tf[TF_BX, TF_BY, TF_DIST]``,
+    ``ti[TI_NO, TI_JS, TI_CELL]``; notes touches in each field
     player's ``ri`` and restarts its ``rf[RF_START]`` when the ball was re-centred.
     ``tf[TF_PREV_*]`` and ``ti[TI_PREV_LT]`` carry over from the last tick (the caller
     resets ``ti[TI_PREV_LT] = -1`` at kick-off).  Returns just_scored."""
@@ -163,6 +167,11 @@ def sense(st, ph, side, first, n, lp, mates, opps, tf, ti, ri, rf):
     tf[TF_BX] = bx
     tf[TF_BY] = by
     tf[TF_DIST] = dist_goal
+    L = ph.half_length
+    W = ph.half_width
+    fill_picture(mates, n, bx, by, L, W, rows, cols)
+    fill_picture(opps, n_o, bx, by, L, W, rows, cols)
+    ti[TI_CELL] = cell_of(bx, by, L, W, rows, cols)
     rebase = tick == 0
     jx = bx - tf[TF_PREV_BX]
     jy = by - tf[TF_PREV_BY]
@@ -193,10 +202,11 @@ def sense(st, ph, side, first, n, lp, mates, opps, tf, ti, ri, rf):
 
 
 @njit(cache=True, inline="always")
-def robot_state(st, ph, i, n, mates, opps, tf, ti, rows, cols):
-    """Robot i's state index (ballCell, closest, dominance) from this tick's picture."""
-    return state_of(tf[TF_BX], tf[TF_BY], mates, n, i, st.ints[I_TICK] > 0, opps,
-                    ti[TI_NO], ph.half_length, ph.half_width, rows, cols)
+def robot_state(st, i, n, mates, opps, ti):
+    """Robot i's state index (ballCell, closest, dominance) from this tick's picture
+    (:func:`sense`): :func:`~antsoccer.learning.state.state_of`, bit for bit."""
+    return state_from_picture(ti[TI_CELL], mates, n, i, st.ints[I_TICK] > 0, opps,
+                              ti[TI_NO])
 
 
 @njit(cache=True, inline="always")
