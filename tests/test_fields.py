@@ -6,6 +6,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from antsoccer.behaviors import fields as F
 
@@ -154,3 +156,45 @@ def test_circular_approach_arrives_facing_the_aim_point(start):
     assert hit
     err = abs((h + math.pi) % (2 * math.pi) - math.pi)
     assert err < math.radians(25)
+
+
+def _repulsion_plain(dx, dy, sphere, safety):
+    """repulsion as specified, every root taken (no pre-test)."""
+    d = math.sqrt(dx * dx + dy * dy)
+    if d <= 0.0 or d >= sphere:
+        return 0.0, 0.0
+    m = F.repulsion_magnitude(d, sphere, safety)
+    return -m * dx / d, -m * dy / d
+
+
+def _walls_plain(x, y, sphere, safety):
+    fx = 0.0
+    fy = 0.0
+    if abs(y) >= G:
+        fx -= F.repulsion_magnitude(L - x, sphere, safety)
+        fx += F.repulsion_magnitude(x + L, sphere, safety)
+    fy -= F.repulsion_magnitude(W - y, sphere, safety)
+    fy += F.repulsion_magnitude(y + W, sphere, safety)
+    for i in range(4):
+        cx = CX if i < 2 else -CX
+        cy = CY if i % 2 == 0 else -CY
+        dx, dy = x - cx, y - cy
+        dc = math.sqrt(dx * dx + dy * dy)
+        gap = dc - CR
+        if gap < sphere and dc > 0.0:
+            m = F.repulsion_magnitude(gap, sphere, safety)
+            fx += m * dx / dc
+            fy += m * dy / dc
+    return fx, fy
+
+
+@given(st.floats(-2.0, 2.0), st.floats(-2.0, 2.0), st.sampled_from([0.3, 0.15, 0.45]))
+@settings(max_examples=300, deadline=None)
+def test_pretests_change_no_force(x, y, sphere):
+    """The squared-distance pre-tests that skip roots give exactly the plain fields, also
+    at the sphere's edge (the points scaled onto it)."""
+    for px, py in ((x, y), (sphere * x / max(math.hypot(x, y), 1e-300),
+                            sphere * y / max(math.hypot(x, y), 1e-300))):
+        assert F.repulsion(px, py, sphere, 0.1) == _repulsion_plain(px, py, sphere, 0.1)
+    assert F.walls_repulsion(x, y, L, W, G, CX, CY, CR, sphere, 0.05) == _walls_plain(
+        x, y, sphere, 0.05)

@@ -27,6 +27,11 @@ from numba import njit
 
 from antsoccer.sim.fdlibm import atan2, cos, sin
 
+#: A squared distance above r * r * _BEYOND has a (correctly rounded) square root >= r,
+#: with a margin far above the few ulps of rounding in d2 and r * r: pre-tests on it skip
+#: square roots whose result cannot pass, and change no result.
+_BEYOND = 1.0 + 1e-9
+
 
 @njit(cache=True)
 def attraction(dx, dy, ramp):
@@ -51,7 +56,10 @@ def repulsion_magnitude(d, sphere, safety):
 @njit(cache=True)
 def repulsion(dx, dy, sphere, safety):
     """Away from the point at (dx, dy) (a robot's centre, say)."""
-    d = math.sqrt(dx * dx + dy * dy)
+    d2 = dx * dx + dy * dy
+    if d2 > sphere * sphere * _BEYOND:  # then sqrt(d2) >= sphere: skip the root
+        return 0.0, 0.0
+    d = math.sqrt(d2)
     if d <= 0.0 or d >= sphere:
         return 0.0, 0.0
     m = repulsion_magnitude(d, sphere, safety)
@@ -97,12 +105,17 @@ def walls_repulsion(x, y, half_length, half_width, goal_half_width, corner_x, co
         fx += repulsion_magnitude(x + half_length, sphere, safety)
     fy -= repulsion_magnitude(half_width - y, sphere, safety)
     fy += repulsion_magnitude(y + half_width, sphere, safety)
+    reach = corner_radius + sphere
+    far = reach * reach * _BEYOND  # beyond: dc - corner_radius >= sphere, no push
     for i in range(4):
         cx = corner_x if i < 2 else -corner_x
         cy = corner_y if i % 2 == 0 else -corner_y
         dx = x - cx
         dy = y - cy
-        dc = math.sqrt(dx * dx + dy * dy)
+        d2 = dx * dx + dy * dy
+        if d2 > far:
+            continue
+        dc = math.sqrt(d2)
         gap = dc - corner_radius
         if gap < sphere and dc > 0.0:
             m = repulsion_magnitude(gap, sphere, safety)

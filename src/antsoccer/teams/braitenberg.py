@@ -188,7 +188,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
             ri[i, LT.RI_HEAD] = 0
             ri[i, LT.RI_PENDING] = 0
 
-    eps = QL.epsilon_at(fmem[LT.L_K], t_ms / 1000.0, fmem[LT.L_TAU])
+    eps = -1.0  # the exploration rate, computed at the tick's first decision (a pow)
 
     for i in range(n):
         k = first + i
@@ -198,6 +198,8 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
                 a2 = forced
                 explored = False
             else:
+                if eps < 0.0:
+                    eps = QL.epsilon_at(fmem[LT.L_K], t_ms / 1000.0, fmem[LT.L_TAU])
                 a2, explored = QL.choose(q, s_now, N_ACT, eps, imem, IM_RNG)
             act = ri[i, LT.RI_ACTION]
             if ri[i, LT.RI_PENDING] != 0:
