@@ -11,6 +11,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from antsoccer.behaviors import actions as A
 from antsoccer.config import MatchConfig, RulesConfig
@@ -180,3 +182,37 @@ def test_goalie_stays_on_its_line(side):
     gx, gy = robots[-1, 1]
     assert gx == pytest.approx(-1.25, abs=0.03)
     assert abs(gy) < 0.05  # ball at the centre: the goalie in the middle of its goal
+
+
+def _receiver_by_hypot(action, me, team, n, goalie, pass_goalie):
+    """pass_receiver as specified: the least hypot distance, the first of equals."""
+    best, best_d = -1, math.inf
+    for j in range(n):
+        if j == me or (j == goalie and not pass_goalie):
+            continue
+        if action == A.PASS_CLOSEST:
+            d = math.hypot(team[j, 0] - team[me, 0], team[j, 1] - team[me, 1])
+        else:
+            d = math.hypot(1.37 - team[j, 0], team[j, 1])
+        if d < best_d:
+            best, best_d = j, d
+    return best
+
+
+_xy = st.tuples(st.floats(-1.4, 1.4), st.floats(-0.8, 0.8))
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(_xy, min_size=1, max_size=5), st.sampled_from([A.PASS_CLOSEST,
+       A.PASS_FORWARD]), st.booleans(), st.data())
+def test_pass_receiver_is_the_least_hypot_distance(points, action, pass_goalie, data):
+    """Choosing by squared distances (hypot only at near ties) picks hypot's receiver,
+    also among robots at equal distances (mirrored points)."""
+    if data.draw(st.booleans()):  # mirrored copies: exact ties of the squared distance
+        points = points + [(x, -y) for x, y in points]
+    team = np.array(points[:5], dtype=float)
+    n = len(team)
+    prm = A.params_from(LearnerConfig(pass_to_goalie=pass_goalie))
+    me = data.draw(st.integers(0, n - 1))
+    assert A.pass_receiver(action, me, team, n, n - 1, True, prm, 1.37) == \
+        _receiver_by_hypot(action, me, team, n, n - 1, pass_goalie)

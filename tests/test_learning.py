@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from antsoccer.config import MatchConfig, RulesConfig
@@ -98,6 +98,8 @@ _coord = st.floats(-1.6, 1.6, allow_nan=False)
 
 
 @settings(max_examples=200, deadline=None)
+@example(team_xy=[(0.1, 0.2), (0.3, 0.0)], opps_xy=[(-0.1, 0.2)], bx=0.0, by=0.2, see=True,
+         grid=(3, 3))  # me and an opponent at the same distance: the tie rule decides
 @given(st.lists(st.tuples(_coord, _coord), min_size=1, max_size=5),
        st.lists(st.tuples(_coord, _coord), max_size=5), _coord, _coord, st.booleans(),
        st.sampled_from([(2, 2), (3, 3), (4, 4), (2, 5)]))
@@ -114,7 +116,7 @@ def test_state_from_picture_is_state_of(team_xy, opps_xy, bx, by, see, grid):
     ball_cell = S.cell_of(bx, by, L, W, rows, cols)
     for me in range(len(team_xy)):
         assert S.state_from_picture(ball_cell, team, len(team_xy), me, see, opps,
-                                    len(opps_xy)) == S.state_of(
+                                    len(opps_xy), bx, by, L, W, rows, cols) == S.state_of(
             bx, by, team, len(team_xy), me, see, opps, len(opps_xy), L, W, rows, cols)
 
 

@@ -55,6 +55,7 @@ from antsoccer.behaviors.fields import (
 )
 from antsoccer.sim.sensing import heading, mirror_heading
 from antsoccer.sim.state import C_HEADING, C_SPEED
+from antsoccer.sim.vec import CLEAR
 
 ATTACK, SUPPORT, DEFEND, PASS_CLOSEST, PASS_FORWARD, GOALIE = range(6)
 ACTION_NAMES = ("attack", "support", "defend", "pass_closest", "pass_forward", "goalie")
@@ -104,6 +105,29 @@ def pass_receiver(action, me, team, n_team, goalie, see_others, prm, half_length
         return -1
     mx = team[me, 0]
     my = team[me, 1]
+    # by squared distances first: when one is clearly the least, it is hypot's least too
+    best = -1
+    best_q = math.inf
+    second_q = math.inf
+    for j in range(n_team):
+        if j == me or (j == goalie and prm[P_PASS_GOALIE] == 0.0):
+            continue
+        if action == PASS_CLOSEST:
+            dx = team[j, 0] - mx
+            dy = team[j, 1] - my
+        else:
+            dx = half_length - team[j, 0]
+            dy = team[j, 1]
+        q = dx * dx + dy * dy
+        if q < best_q:
+            second_q = best_q
+            best_q = q
+            best = j
+        elif q < second_q:
+            second_q = q
+    if best < 0 or best_q * CLEAR < second_q:
+        return best
+    # a near tie: hypot decides (the first of equals), as it always did
     best = -1
     best_d = math.inf
     for j in range(n_team):

@@ -26,11 +26,7 @@ import math
 from numba import njit
 
 from antsoccer.sim.fdlibm import atan2, cos, sin
-
-#: A squared distance above r * r * _BEYOND has a (correctly rounded) square root >= r,
-#: with a margin far above the few ulps of rounding in d2 and r * r: pre-tests on it skip
-#: square roots whose result cannot pass, and change no result.
-_BEYOND = 1.0 + 1e-9
+from antsoccer.sim.vec import CLEAR
 
 
 @njit(cache=True)
@@ -57,7 +53,7 @@ def repulsion_magnitude(d, sphere, safety):
 def repulsion(dx, dy, sphere, safety):
     """Away from the point at (dx, dy) (a robot's centre, say)."""
     d2 = dx * dx + dy * dy
-    if d2 > sphere * sphere * _BEYOND:  # then sqrt(d2) >= sphere: skip the root
+    if d2 > sphere * sphere * CLEAR:  # then sqrt(d2) >= sphere: skip the root
         return 0.0, 0.0
     d = math.sqrt(d2)
     if d <= 0.0 or d >= sphere:
@@ -106,7 +102,7 @@ def walls_repulsion(x, y, half_length, half_width, goal_half_width, corner_x, co
     fy -= repulsion_magnitude(half_width - y, sphere, safety)
     fy += repulsion_magnitude(y + half_width, sphere, safety)
     reach = corner_radius + sphere
-    far = reach * reach * _BEYOND  # beyond: dc - corner_radius >= sphere, no push
+    far = reach * reach * CLEAR  # beyond: dc - corner_radius >= sphere, no push
     for i in range(4):
         cx = corner_x if i < 2 else -corner_x
         cy = corner_y if i % 2 == 0 else -corner_y

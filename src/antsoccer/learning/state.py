@@ -24,6 +24,8 @@ import math
 
 from numba import njit
 
+from antsoccer.sim.vec import CLEAR
+
 ME, TEAMMATE, OPPONENT = 0, 1, 2
 EQUAL, THEIRS, OURS = 0, 1, 2
 CLOSEST_NAMES = ("me", "teammate", "opponent")
@@ -106,42 +108,58 @@ def state_of(bx, by, team, n_team, me, see_others, opps, n_opps, half_length, ha
     return encode(cell, closest_code(d_me, d_mate, d_opp), dominance_code(ours, theirs))
 
 
+
+
 @njit(cache=True)
 def fill_picture(rows_xy, n, bx, by, half_length, half_width, rows, cols):
     """Columns 2 and 3 of rows_xy[:n] (float64[>=n, >=4], own-frame (x, y) in columns 0
-    and 1): each robot's centre distance to the ball (m) and its cell (as a float), the
-    quantities :func:`state_of` derives for every robot of a team, computed once a tick
+    and 1): each robot's squared centre distance to the ball (m^2) and its cell (as a
+    float), what :func:`state_of` derives for every robot of a team, computed once a tick
     for :func:`state_from_picture`."""
     for i in range(n):
         x = rows_xy[i, 0]
         y = rows_xy[i, 1]
-        rows_xy[i, 2] = math.hypot(x - bx, y - by)
+        dx = x - bx
+        dy = y - by
+        rows_xy[i, 2] = dx * dx + dy * dy
         rows_xy[i, 3] = float(cell_of(x, y, half_length, half_width, rows, cols))
 
 
 @njit(cache=True)
-def state_from_picture(ball_cell, team, n_team, me, see_others, opps, n_opps):
+def _clear(a, b):
+    """Do the squared distances a and b order their hypot values as they order
+    themselves (or are both infinite: nobody seen)?"""
+    return a * CLEAR < b or b * CLEAR < a or (a == math.inf and b == math.inf)
+
+
+@njit(cache=True)
+def state_from_picture(ball_cell, team, n_team, me, see_others, opps, n_opps, bx, by,
+                       half_length, half_width, rows, cols):
     """:func:`state_of`, bit for bit, from rows filled by :func:`fill_picture` (team and
-    opps: (x, y, distance to the ball, cell)) and the ball's cell: the same distances
-    compared in the same order, so the same state."""
-    d_me = team[me, 2]
+    opps: (x, y, squared distance to the ball, cell)) and the ball's cell.  Who is closest
+    is read from squared distances (no hypot) wherever they are clearly apart; near a tie
+    :func:`state_of` itself decides, with the very distances it compares."""
+    q_me = team[me, 2]
     cell = float(ball_cell)
     ours = 1 if team[me, 3] == cell else 0
-    d_mate = math.inf
-    d_opp = math.inf
+    q_mate = math.inf
+    q_opp = math.inf
     theirs = 0
     if see_others:
         for i in range(n_team):
             if i == me:
                 continue
-            d_mate = min(d_mate, team[i, 2])
+            q_mate = min(q_mate, team[i, 2])
             if team[i, 3] == cell:
                 ours += 1
         for i in range(n_opps):
-            d_opp = min(d_opp, opps[i, 2])
+            q_opp = min(q_opp, opps[i, 2])
             if opps[i, 3] == cell:
                 theirs += 1
-    return encode(ball_cell, closest_code(d_me, d_mate, d_opp), dominance_code(ours, theirs))
+    if not (_clear(q_me, q_mate) and _clear(q_me, q_opp) and _clear(q_mate, q_opp)):
+        return state_of(bx, by, team, n_team, me, see_others, opps, n_opps, half_length,
+                        half_width, rows, cols)
+    return encode(ball_cell, closest_code(q_me, q_mate, q_opp), dominance_code(ours, theirs))
 
 
 def n_states(rows: int, cols: int) -> int:

@@ -17,6 +17,11 @@ from antsoccer.sim.fdlibm import atan2, sincos
 
 PI = math.pi
 TWO_PI = 2.0 * math.pi
+#: Squared lengths a, b with a * CLEAR < b have square roots (and hypot values) in the
+#: same strict order, and a > r * r * CLEAR has sqrt(a) >= r: the margin is far above the
+#: few ulps of rounding in a square, a square root or hypot.  Pre-tests on squares skip
+#: roots (and hypot calls) whose outcome they already know, and change no result.
+CLEAR = 1.0 + 1e-9
 
 
 @register_jitable

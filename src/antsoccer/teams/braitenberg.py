@@ -192,7 +192,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
 
     for i in range(n):
         k = first + i
-        s_now = LT.robot_state(st, i, n, mates, opps, ti)
+        s_now = LT.robot_state(st, ph, i, n, mates, opps, tf, ti, rows, cols)
         if i != goalie_i and LT.decision_due(fmem, ri, i, s_now, t_ms, js):
             if forced >= 0:
                 a2 = forced

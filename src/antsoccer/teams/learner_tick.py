@@ -26,7 +26,7 @@ Layouts (one for both callers):
   ``TF_*`` / ``TI_*``), likewise a view for the team, the first slots of the env's
   ``gf`` / ``gi``.
 - ``mates`` float64[>= n, >= 4] / ``opps`` float64[>= n_o, >= 4]: own-frame positions (m),
-  distances to the ball (m) and cells (the picture of :func:`sense`).
+  squared distances to the ball (m^2) and cells (the picture of :func:`sense`).
 
 The per-robot steps are inlined into their callers (``inline="always"``): as calls they
 cost the learning team ~6% of its speed.
@@ -138,7 +138,7 @@ def new_game(ri, rf):
 def sense(st, ph, side, first, n, lp, mates, opps, tf, ti, ri, rf, rows, cols):
     """The start of a tick: the team's picture and the last tick's events.
 
-    Fills mates[:n] (every robot's own position, its distance to the ball and its cell of
+    Fills mates[:n] (every robot's own position, its squared distance to the ball and its cell of
     the rows x cols grid: :func:`~antsoccer.learning.state.fill_picture`), opps[:n_o]
     (likewise, seen from the first robot), ``tf[TF_BX, TF_BY, TF_DIST]``,
     ``ti[TI_NO, TI_JS, TI_CELL]``; notes touches in each field
@@ -202,11 +202,12 @@ def sense(st, ph, side, first, n, lp, mates, opps, tf, ti, ri, rf, rows, cols):
 
 
 @njit(cache=True, inline="always")
-def robot_state(st, i, n, mates, opps, ti):
+def robot_state(st, ph, i, n, mates, opps, tf, ti, rows, cols):
     """Robot i's state index (ballCell, closest, dominance) from this tick's picture
     (:func:`sense`): :func:`~antsoccer.learning.state.state_of`, bit for bit."""
     return state_from_picture(ti[TI_CELL], mates, n, i, st.ints[I_TICK] > 0, opps,
-                              ti[TI_NO])
+                              ti[TI_NO], tf[TF_BX], tf[TF_BY], ph.half_length,
+                              ph.half_width, rows, cols)
 
 
 @njit(cache=True, inline="always")
