@@ -90,7 +90,8 @@ class Interval:
         denom = 1 + z * z / trials
         centre = (p + z * z / (2 * trials)) / denom
         half = z * math.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials)) / denom
-        return cls(p, max(0.0, centre - half), min(1.0, centre + half), trials)
+        # the interval always holds p; at p = 0 or 1 rounding could leave it 1e-17 outside
+        return cls(p, min(p, max(0.0, centre - half)), max(p, min(1.0, centre + half)), trials)
 
     def excludes_zero(self) -> bool:
         return self.n > 1 and (self.low > 0 or self.high < 0)
