@@ -250,6 +250,46 @@ def test_traces_replacing_decay_and_cut_on_exploration():
     assert e2[1] == pytest.approx(1.5 * 0.72)
 
 
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**31), st.booleans(), st.booleans(), st.sampled_from([0.0, 0.3]))
+def test_listed_traces_are_the_dense_update(seed, replacing, counted, gap):
+    """The learning team's Q(lambda) over its list of live traces changes the table, the
+    traces and the visits exactly as the dense update over every entry does, across
+    greedy steps, cuts on exploration, terminal steps and clears at goals."""
+    n, A = 7, 5
+    rng = np.random.default_rng(seed)
+    q = rng.normal(size=n * A)
+    q2 = q.copy()
+    e, e2 = np.zeros(n * A), np.zeros(n * A)
+    v, v2 = np.zeros(n * A), np.zeros(n * A)
+    active = np.zeros(1 + n * A, np.int64)
+    for _ in range(300):
+        s, a, s2 = rng.integers(n), rng.integers(A), rng.integers(n)
+        a2 = int(np.argmax(q[s2 * A:(s2 + 1) * A])) if rng.random() < 0.8 else \
+            int(rng.integers(A))
+        r = float(rng.normal())
+        kind = rng.random()
+        if kind < 0.05:
+            d1 = QL.watkins_terminal(q, e, s, a, r, 0.1, replacing, A, v, counted)
+            d2 = QL.watkins_terminal_listed(q2, e2, active, s, a, r, 0.1, replacing, A, v2,
+                                            counted)
+        elif kind < 0.1:
+            e[:] = 0.0
+            QL.clear_listed(e2, active)
+            d1 = d2 = 0.0
+        else:
+            d1 = QL.watkins_update(q, e, s, a, r, s2, a2, 0.1, 0.9, 0.95, replacing, A, v,
+                                   counted, gap)
+            d2 = QL.watkins_update_listed(q2, e2, active, s, a, r, s2, a2, 0.1, 0.9, 0.95,
+                                          replacing, A, v2, counted, gap)
+        assert d1 == d2
+        np.testing.assert_array_equal(q, q2)
+        np.testing.assert_array_equal(e, e2)
+        np.testing.assert_array_equal(v, v2)
+        live = sorted(active[1:1 + active[0]])
+        assert live == list(np.flatnonzero(e2))  # every live trace listed, once
+
+
 def test_watkins_update_delta():
     q = np.zeros(10)
     q[5:] = [0.0, 2.0, 0.0, 0.0, 0.0]

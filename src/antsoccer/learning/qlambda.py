@@ -145,6 +145,71 @@ def _traced_step(q, e, s, a, delta, alpha, replacing, n_actions, visits, counted
             e[i] = ei if ei > 1e-12 else 0.0
 
 
+@njit(cache=True, inline="always")
+def _mark_listed(e, active, s, a, replacing, n_actions):
+    """Mark (s, a) in the traces as :func:`_traced_step` does, and list it in ``active``
+    (int64[1 + len(e)]: the count, then the indices) if it was not traced: every non-zero
+    trace is listed once (entries cleared here stay listed until the pass drops them)."""
+    i = s * n_actions + a
+    listed = e[i] != 0.0
+    if replacing:
+        base = s * n_actions
+        for b in range(n_actions):
+            e[base + b] = 0.0
+        e[i] = 1.0
+    else:
+        e[i] += 1.0
+    if not listed:
+        active[0] += 1
+        active[active[0]] = i
+
+
+@njit(cache=True, inline="always")
+def _listed_step(q, e, active, s, a, delta, alpha, replacing, n_actions, visits, counted,
+                 decay):
+    """:func:`_traced_step` over the listed traces only (the same entries change by the
+    same amounts: each entry's update reads only itself); drops the ones that reach 0."""
+    _mark_listed(e, active, s, a, replacing, n_actions)
+    visits[s * n_actions + a] += 1.0
+    ad = alpha * delta
+    m = 0
+    for j in range(1, active[0] + 1):
+        i = active[j]
+        ei = e[i]
+        if ei != 0.0:
+            if counted and visits[i] * alpha < 1.0:
+                q[i] += delta * ei / max(visits[i], 1.0)
+            else:
+                q[i] += ad * ei
+            ei *= decay
+            ei = ei if ei > 1e-12 else 0.0
+            e[i] = ei
+            if ei != 0.0:
+                m += 1
+                active[m] = i
+    active[0] = m
+
+
+@njit(cache=True)
+def clear_listed(e, active):
+    """Zero every listed trace and empty the list."""
+    for j in range(1, active[0] + 1):
+        e[active[j]] = 0.0
+    active[0] = 0
+
+
+@njit(cache=True, inline="always")
+def _watkins_delta(q, s, a, r, s2, a2, gamma, lam, n_actions, gap):
+    """(delta, trace decay) of a Watkins step (see :func:`watkins_update`)."""
+    best = max_q(q, s2, n_actions)
+    # a* = a2 when a2 ties for the best, so Q(s2, a*) = best either way
+    greedy_next = q[s2 * n_actions + a2] == best
+    delta = r + gamma * best - q[s * n_actions + a]
+    if gap != 0.0:
+        delta -= gap * (max_q(q, s, n_actions) - q[s * n_actions + a])
+    return delta, (gamma * lam if greedy_next else 0.0)
+
+
 @njit(cache=True)
 def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_actions,
                    visits, counted, gap):
@@ -159,14 +224,20 @@ def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_action
     1999; Bellemare et al. 2016): delta -= kappa * (max_b Q(s, b) - Q(s, a)), which
     widens the gap between the best action and the others so that greedy choice is not
     decided by noise where one short action changes little."""
-    best = max_q(q, s2, n_actions)
-    # a* = a2 when a2 ties for the best, so Q(s2, a*) = best either way
-    greedy_next = q[s2 * n_actions + a2] == best
-    delta = r + gamma * best - q[s * n_actions + a]
-    if gap != 0.0:
-        delta -= gap * (max_q(q, s, n_actions) - q[s * n_actions + a])
-    decay = gamma * lam if greedy_next else 0.0
+    delta, decay = _watkins_delta(q, s, a, r, s2, a2, gamma, lam, n_actions, gap)
     _traced_step(q, e, s, a, delta, alpha, replacing, n_actions, visits, counted, decay)
+    return delta
+
+
+@njit(cache=True)
+def watkins_update_listed(q, e, active, s, a, r, s2, a2, alpha, gamma, lam, replacing,
+                          n_actions, visits, counted, gap):
+    """:func:`watkins_update`, bit for bit, visiting only the traces listed in ``active``
+    (int64[1 + len(e)], kept by these ``*_listed`` functions: start it at count 0 with
+    zero traces).  A few dozen traces are live at a time, of a table's thousands."""
+    delta, decay = _watkins_delta(q, s, a, r, s2, a2, gamma, lam, n_actions, gap)
+    _listed_step(q, e, active, s, a, delta, alpha, replacing, n_actions, visits, counted,
+                 decay)
     return delta
 
 
@@ -176,6 +247,17 @@ def watkins_terminal(q, e, s, a, r, alpha, replacing, n_actions, visits, counted
     delta = r - Q(s, a); the traces carry it back, then are cleared.  Returns delta."""
     delta = r - q[s * n_actions + a]
     _traced_step(q, e, s, a, delta, alpha, replacing, n_actions, visits, counted, 0.0)
+    return delta
+
+
+@njit(cache=True)
+def watkins_terminal_listed(q, e, active, s, a, r, alpha, replacing, n_actions, visits,
+                            counted):
+    """:func:`watkins_terminal` over the listed traces (see :func:`watkins_update_listed`);
+    the list is empty after it."""
+    delta = r - q[s * n_actions + a]
+    _listed_step(q, e, active, s, a, delta, alpha, replacing, n_actions, visits, counted,
+                 0.0)
     return delta
 
 

@@ -48,6 +48,8 @@ imem int64:
   [I_TEAM, +LT.TI)              per-team state of the tick (``learner_tick.TI_*``)
   [imem[IM_OFF_RI], +NMAX*RI)   per-robot ints, [NMAX, RI] (``learner_tick.RI_*``)
   [imem[IM_OFF_HIST], +NMAX*HS) per-robot history ring buffers (flat entries s * 5 + a)
+  [imem[IM_OFF_ACTIVE], +NMAX*(1+S*A))  per robot, its live traces: a count, then the
+                                indices of its non-zero traces (``qlambda.*_listed``)
 """
 
 from __future__ import annotations
@@ -65,7 +67,7 @@ from antsoccer.sim.sensing import team_range, time_ms
 from antsoccer.sim.state import I_TICK
 from antsoccer.teams import learner_tick as LT
 
-LAYOUT_VERSION = 3  # 3: the visit counts after the Q table
+LAYOUT_VERSION = 4  # 3: the visit counts after the Q table; 4: lists of live traces
 N_ACT = QL.N_ACTIONS
 NMAX = MAX_TEAM_SIZE  # robots a memory can serve (any team size up to this)
 
@@ -85,6 +87,7 @@ DELAYED_PER_ROBOT, DELAYED_ONCE, DELAYED_TARGET, DELAYED_TERMINAL, DELAYED_PER_R
 I_TEAM = 20  # LT.TI slots: the per-team state of the tick (LT.TI_*)
 IM_ACTION_COUNT = 24  # 6 slots: decisions per action (5 = goalie, unused) this game
 IM_OFF_N = 30  # offset of the visit counts in fmem
+IM_OFF_ACTIVE = 31  # offset of the per-robot lists of live traces in imem
 I_HEADER = 32
 
 # per-robot blocks: imem[IM_OFF_RI:][:NMAX * RI] and fmem[IM_OFF_RF:][:NMAX * RF], viewed
@@ -118,6 +121,9 @@ def _new_game(fmem, imem):
     oe = imem[IM_OFF_E]
     for i in range(nmax * sa):
         fmem[oe + i] = 0.0
+    oa = imem[IM_OFF_ACTIVE]
+    for i in range(nmax):
+        imem[oa + i * (sa + 1)] = 0  # no live traces
     ri, rf, tf, ti = _blocks(fmem, imem)
     LT.new_game(ri, rf)
     ti[LT.TI_PREV_LT] = -1
@@ -150,6 +156,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
     oq = imem[IM_OFF_Q]
     oe = imem[IM_OFF_E]
     oh = imem[IM_OFF_HIST]
+    oa = imem[IM_OFF_ACTIVE]
     forced = imem[IM_FORCED]
     learning = imem[IM_FREEZE] == 0 and forced < 0
     q = fmem[oq:oq + sa]
@@ -177,13 +184,14 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
                                   fmem[LT.L_D], fmem[LT.L_ALPHA],
                                   dmode == DELAYED_PER_ROBOT_TARGET)
                 elif dmode == DELAYED_TERMINAL and ri[i, LT.RI_PENDING] != 0:
-                    QL.watkins_terminal(q, fmem[oe + i * sa:oe + (i + 1) * sa],
-                                        ri[i, LT.RI_STATE], ri[i, LT.RI_ACTION],
-                                        js * fmem[LT.L_D], fmem[LT.L_ALPHA],
-                                        fmem[LT.L_REPLACING] != 0.0, N_ACT, visits, counted)
+                    QL.watkins_terminal_listed(
+                        q, fmem[oe + i * sa:oe + (i + 1) * sa],
+                        imem[oa + i * (sa + 1):oa + (i + 1) * (sa + 1)], ri[i, LT.RI_STATE],
+                        ri[i, LT.RI_ACTION], js * fmem[LT.L_D], fmem[LT.L_ALPHA],
+                        fmem[LT.L_REPLACING] != 0.0, N_ACT, visits, counted)
                 imem[IM_GOAL_REWARDS] += 1
-                for e in range(sa):
-                    fmem[oe + i * sa + e] = 0.0
+                QL.clear_listed(fmem[oe + i * sa:oe + (i + 1) * sa],
+                                imem[oa + i * (sa + 1):oa + (i + 1) * (sa + 1)])
             ri[i, LT.RI_COUNT] = 0
             ri[i, LT.RI_HEAD] = 0
             ri[i, LT.RI_PENDING] = 0
@@ -211,11 +219,12 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
                 fmem[F_DIAG + dslot] += r
                 fmem[F_DIAG + 15 + dslot] += 1.0
                 if learning:
-                    QL.watkins_update(q, fmem[oe + i * sa:oe + (i + 1) * sa],
-                                      ri[i, LT.RI_STATE], act, r, s_now, a2,
-                                      fmem[LT.L_ALPHA], fmem[LT.L_GAMMA],
-                                      fmem[LT.L_LAMBDA], fmem[LT.L_REPLACING] != 0.0, N_ACT,
-                                      visits, counted, fmem[LT.L_GAP])
+                    QL.watkins_update_listed(
+                        q, fmem[oe + i * sa:oe + (i + 1) * sa],
+                        imem[oa + i * (sa + 1):oa + (i + 1) * (sa + 1)], ri[i, LT.RI_STATE],
+                        act, r, s_now, a2, fmem[LT.L_ALPHA], fmem[LT.L_GAMMA],
+                        fmem[LT.L_LAMBDA], fmem[LT.L_REPLACING] != 0.0, N_ACT, visits,
+                        counted, fmem[LT.L_GAP])
                     imem[IM_UPDATES] += 1
             if learning:
                 head, count = history_push(imem[oh + i * hs:oh + (i + 1) * hs], hs,
@@ -246,8 +255,9 @@ def _sizes(config: LearnerConfig):
     f_len = off_rf + NMAX * RF
     off_ri = I_HEADER
     off_hist = off_ri + NMAX * RI
-    i_len = off_hist + NMAX * config.history_size
-    return off_q, off_n, off_e, off_rf, f_len, off_ri, off_hist, i_len
+    off_active = off_hist + NMAX * config.history_size
+    i_len = off_active + NMAX * (1 + sa)
+    return off_q, off_n, off_e, off_rf, f_len, off_ri, off_hist, off_active, i_len
 
 
 class LearningTeam:
@@ -268,7 +278,8 @@ class LearningTeam:
         self.config = config or LearnerConfig()
         self.freeze = bool(freeze)
         self.games_played = 0
-        off_q, off_n, off_e, off_rf, f_len, off_ri, off_hist, i_len = _sizes(self.config)
+        (off_q, off_n, off_e, off_rf, f_len, off_ri, off_hist, off_active,
+         i_len) = _sizes(self.config)
         self.fmem = np.zeros(f_len)
         self.imem = np.zeros(i_len, np.int64)
         c = self.config
@@ -285,6 +296,7 @@ class LearningTeam:
         im[IM_OFF_RF] = off_rf
         im[IM_OFF_RI] = off_ri
         im[IM_OFF_HIST] = off_hist
+        im[IM_OFF_ACTIVE] = off_active
         self.fmem[: LT.LP] = LT.learner_params(c)  # the team's clock: ms of game time
         QL.seed_rng(self.imem, IM_RNG, 0)
         self.table[:] = c.initial_q
