@@ -157,14 +157,14 @@ _NOTICED_PAIRS: set = set()
 
 def _first_run_notice(west: str, east: str):
     """The first game of a pair compiles its game loop (numba; or loads it from the cache,
-    which is quick): say so on stderr if it takes more than a second."""
+    which says nothing): say so on stderr once it has compiled for NOTICE_AFTER_S."""
     from contextlib import nullcontext
 
-    from antsoccer.notice import SlowNotice
+    from antsoccer.notice import CompileNotice
 
     if (west, east) in _SEEN_PAIRS or (west, east) in _NOTICED_PAIRS:
         return nullcontext()
-    return SlowNotice(f"compiling the game loop for {west} v {east} (first run only, "
+    return CompileNotice(f"compiling the game loop for {west} v {east} (first run only, "
                       f"{COLD_COMPILE_HINT}; later runs load it from the cache)",
                       on_print=lambda: _NOTICED_PAIRS.add((west, east)))
 

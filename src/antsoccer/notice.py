@@ -1,7 +1,8 @@
 """Telling the user what a command is doing while it cannot show results yet.
 
-- :class:`SlowNotice`: a line on stderr when a block (typically numba compiling a game
-  loop on the first run) takes longer than NOTICE_AFTER_S; nothing when it is quick.
+- :class:`SlowNotice`: a line on stderr when a block takes longer than NOTICE_AFTER_S;
+  nothing when it is quick.  :class:`CompileNotice`: the same, counted from when numba
+  starts compiling in the block (nothing at all when it loads from its cache).
 - :class:`PlainProgress`: progress lines on stderr every few seconds when stderr is not a
   terminal (a log file, a pipe, CI), where rich's live bar shows nothing.
 """
@@ -60,6 +61,39 @@ class SlowNotice:
         if self.timer is not None:
             self.timer.cancel()
         return False
+
+
+class CompileNotice:
+    """``with CompileNotice("compiling ..."):`` prints the message on stderr once numba has
+    been compiling for `after` seconds inside the block.  Code loaded from numba's cache
+    compiles nothing, so it prints nothing, however slowly a loaded machine loads it."""
+
+    def __init__(self, message: str, after: float = NOTICE_AFTER_S, on_print=None):
+        self.notice = SlowNotice(message, after, on_print)
+        self.listener = None
+
+    def __enter__(self):
+        from numba.core import event
+
+        notice = self.notice
+
+        class FirstCompile(event.Listener):
+            def on_start(self, ev):  # numba starts compiling (a cache miss)
+                if notice.timer is None:
+                    notice.__enter__()
+
+            def on_end(self, ev):
+                pass
+
+        self.listener = FirstCompile()
+        event.register("numba:compile", self.listener)
+        return self
+
+    def __exit__(self, *exc):
+        from numba.core import event
+
+        event.unregister("numba:compile", self.listener)
+        return self.notice.__exit__(*exc)
 
 
 def _duration(seconds: float | None) -> str:
