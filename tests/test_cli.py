@@ -157,3 +157,16 @@ def test_tournament_table_csv_and_json(tmp_path, capsys):
     assert main(["tournament", "gotoball", "null", "brian", "--games", "2", "--length", "30",
                  "--workers", "1", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["results"] == data["results"]
+
+
+def test_ctrl_c_while_parsing_is_one_line(monkeypatch, capsys):
+    """Ctrl-C before the command starts (building the parser, reading arguments): one
+    line and exit 130, no traceback."""
+    import antsoccer.cli as cli_module
+
+    def interrupted():
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(cli_module, "build_parser", interrupted)
+    assert main(["play", "null", "null"]) == 130
+    assert capsys.readouterr().err == "antsoccer: interrupted\n"
