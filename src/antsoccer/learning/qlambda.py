@@ -122,9 +122,9 @@ def choose(q, s, n_actions, eps, rng, slot):
 
 
 @njit(cache=True, inline="always")
-def _traced_step(q, e, s, a, delta, alpha, replacing, n_actions, visits, counted, decay):
-    """Mark (s, a) in the traces, count its visit, move every traced entry by its step
-    size times delta, then decay the traces by ``decay`` (0: clear them)."""
+def _mark(e, s, a, replacing, n_actions):
+    """Mark (s, a) in the traces: set to 1, the state's other actions cleared (replacing),
+    or incremented (accumulating)."""
     if replacing:
         base = s * n_actions
         for b in range(n_actions):
@@ -132,59 +132,52 @@ def _traced_step(q, e, s, a, delta, alpha, replacing, n_actions, visits, counted
         e[base + a] = 1.0
     else:
         e[s * n_actions + a] += 1.0
-    visits[s * n_actions + a] += 1.0
-    ad = alpha * delta
-    for i in range(q.shape[0]):
-        ei = e[i]
-        if ei != 0.0:
-            if counted and visits[i] * alpha < 1.0:
-                q[i] += delta * ei / max(visits[i], 1.0)
-            else:
-                q[i] += ad * ei
-            ei *= decay
-            e[i] = ei if ei > 1e-12 else 0.0
 
 
 @njit(cache=True, inline="always")
-def _mark_listed(e, active, s, a, replacing, n_actions):
-    """Mark (s, a) in the traces as :func:`_traced_step` does, and list it in ``active``
-    (int64[1 + len(e)]: the count, then the indices) if it was not traced: every non-zero
-    trace is listed once (entries cleared here stay listed until the pass drops them)."""
-    i = s * n_actions + a
-    listed = e[i] != 0.0
-    if replacing:
-        base = s * n_actions
-        for b in range(n_actions):
-            e[base + b] = 0.0
-        e[i] = 1.0
+def _move(q, i, ei, delta, ad, alpha, visits, counted, decay):
+    """Move entry i (trace ei != 0) by its step size times delta; returns its trace after
+    the decay (0 below 1e-12)."""
+    if counted and visits[i] * alpha < 1.0:
+        q[i] += delta * ei / max(visits[i], 1.0)
     else:
-        e[i] += 1.0
-    if not listed:
-        active[0] += 1
-        active[active[0]] = i
+        q[i] += ad * ei
+    ei *= decay
+    return ei if ei > 1e-12 else 0.0
+
+
+@njit(cache=True, inline="always")
+def _traced_step(q, e, s, a, delta, alpha, replacing, n_actions, visits, counted, decay):
+    """Mark (s, a) in the traces, count its visit, move every traced entry by its step
+    size times delta, then decay the traces by ``decay`` (0: clear them)."""
+    _mark(e, s, a, replacing, n_actions)
+    visits[s * n_actions + a] += 1.0
+    ad = alpha * delta
+    for i in range(q.shape[0]):
+        if e[i] != 0.0:
+            e[i] = _move(q, i, e[i], delta, ad, alpha, visits, counted, decay)
 
 
 @njit(cache=True, inline="always")
 def _listed_step(q, e, active, s, a, delta, alpha, replacing, n_actions, visits, counted,
                  decay):
-    """:func:`_traced_step` over the listed traces only (the same entries change by the
-    same amounts: each entry's update reads only itself); drops the ones that reach 0."""
-    _mark_listed(e, active, s, a, replacing, n_actions)
-    visits[s * n_actions + a] += 1.0
+    """:func:`_traced_step` over the traces listed in ``active`` (int64[1 + len(e)]: the
+    count, then the indices; every non-zero trace listed once): the same entries change by
+    the same amounts, as each entry's update reads only itself.  (s, a) joins the list if
+    it was not traced; entries that reach 0 leave it."""
+    i = s * n_actions + a
+    if e[i] == 0.0:
+        active[0] += 1
+        active[active[0]] = i
+    _mark(e, s, a, replacing, n_actions)  # cleared entries stay listed until the pass
+    visits[i] += 1.0
     ad = alpha * delta
     m = 0
     for j in range(1, active[0] + 1):
         i = active[j]
-        ei = e[i]
-        if ei != 0.0:
-            if counted and visits[i] * alpha < 1.0:
-                q[i] += delta * ei / max(visits[i], 1.0)
-            else:
-                q[i] += ad * ei
-            ei *= decay
-            ei = ei if ei > 1e-12 else 0.0
-            e[i] = ei
-            if ei != 0.0:
+        if e[i] != 0.0:
+            e[i] = _move(q, i, e[i], delta, ad, alpha, visits, counted, decay)
+            if e[i] != 0.0:
                 m += 1
                 active[m] = i
     active[0] = m
