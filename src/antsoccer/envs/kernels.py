@@ -29,8 +29,9 @@ the batched drivers are compiled without reference counting (``_nrt=False``), li
 Layouts (all per game ``g``; ``NF`` = field players of the learning side):
 
 - world: stacked :class:`~antsoccer.sim.state.WorldState` arrays (leading axis g);
-- ``team[g]`` float64[N, 2]: own-frame positions of the learning side's robots;
-  ``opp[g]`` float64[N, 2]: own-frame positions of the opponents (first ``gi[GI_NO]``);
+- ``team[g]`` float64[N, 4]: own-frame positions of the learning side's robots (then
+  their squared distances to the ball and cells: ``learner_tick.sense``'s picture);
+  ``opp[g]`` float64[N, 4]: the same of the opponents (first ``gi[GI_NO]``);
 - ``gf[g]`` float64[GF]: the tick's per-team slots ``learner_tick.TF_*``; ``gi[g]``
   int64[GI]: the tick's ``learner_tick.TI_*``, then slots ``GI_*``;
 - ``ri[g]`` int64[NF, RI] / ``rf[g]`` float64[NF, RF]: the tick's per-robot slots

@@ -108,8 +108,6 @@ def state_of(bx, by, team, n_team, me, see_others, opps, n_opps, half_length, ha
     return encode(cell, closest_code(d_me, d_mate, d_opp), dominance_code(ours, theirs))
 
 
-
-
 @njit(cache=True)
 def fill_picture(rows_xy, n, bx, by, half_length, half_width, rows, cols):
     """Columns 2 and 3 of rows_xy[:n] (float64[>=n, >=4], own-frame (x, y) in columns 0

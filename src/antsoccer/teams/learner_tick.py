@@ -138,11 +138,11 @@ def new_game(ri, rf):
 def sense(st, ph, side, first, n, lp, mates, opps, tf, ti, ri, rf, rows, cols):
     """The start of a tick: the team's picture and the last tick's events.
 
-    Fills mates[:n] (every robot's own position, its squared distance to the ball and its cell of
-    the rows x cols grid: :func:`~antsoccer.learning.state.fill_picture`), opps[:n_o]
-    (likewise, seen from the first robot), ``tf[TF_BX, TF_BY, TF_DIST]``,
-    ``ti[TI_NO, TI_JS, TI_CELL]``; notes touches in each field
-    player's ``ri`` and restarts its ``rf[RF_START]`` when the ball was re-centred.
+    Fills mates[:n] (every robot's own position, its squared distance to the ball and its
+    cell of the rows x cols grid: :func:`~antsoccer.learning.state.fill_picture`),
+    opps[:n_o] (likewise, seen from the first robot), ``tf[TF_BX, TF_BY, TF_DIST]``,
+    ``ti[TI_NO, TI_JS, TI_CELL]``; notes touches in each field player's ``ri`` and
+    restarts its ``rf[RF_START]`` when the ball was re-centred.
     ``tf[TF_PREV_*]`` and ``ti[TI_PREV_LT]`` carry over from the last tick (the caller
     resets ``ti[TI_PREV_LT] = -1`` at kick-off).  Returns just_scored."""
     tick = st.ints[I_TICK]
