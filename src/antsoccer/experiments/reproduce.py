@@ -192,9 +192,11 @@ def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, exec
                 goals=(), n_recordings: int = 0) -> str:
     L = []
     L.append("# Soccer Without Intelligence: reproduction report\n")
+    changes = ", ".join(cfg.learner) or ("none (the project's defaults; --param preset=paper"
+                                         " is the paper as written)")
     L.append(f"antsoccer {__version__}; {_seeds(cfg.seeds)} x {len(stages)} stages x "
              f"{cfg.games_per_stage} games of {cfg.length_s:g} s; learner changes: "
-             f"{', '.join(cfg.learner) or 'none (paper defaults)'}.\n")
+             f"{changes}.\n")
     L.append(f"Wall time {wall:.1f} s on {workers} {executor} worker(s), "
              f"{platform.machine()} with {os.cpu_count()} cores, Python "
              f"{platform.python_version()}.\n")
