@@ -98,26 +98,31 @@ def params_from(cfg) -> np.ndarray:
     return p
 
 
+@njit(cache=True, inline="always")
+def _receiver_offset(action, me, j, team, goalie, prm, half_length):
+    """(eligible, dx, dy): may teammate j receive the pass, and the vector whose length
+    ranks it (to it from me for pass_closest, from it to their goal centre otherwise)."""
+    if j == me or (j == goalie and prm[P_PASS_GOALIE] == 0.0):
+        return False, 0.0, 0.0
+    if action == PASS_CLOSEST:
+        return True, team[j, 0] - team[me, 0], team[j, 1] - team[me, 1]
+    return True, half_length - team[j, 0], team[j, 1]
+
+
 @njit(cache=True)
 def pass_receiver(action, me, team, n_team, goalie, see_others, prm, half_length):
-    """Team index of the receiver of a pass (-1: nobody eligible)."""
+    """Team index of the receiver of a pass (-1: nobody eligible): the least distance
+    (hypot), the first of equals."""
     if not see_others:
         return -1
-    mx = team[me, 0]
-    my = team[me, 1]
     # by squared distances first: when one is clearly the least, it is hypot's least too
     best = -1
     best_q = math.inf
     second_q = math.inf
     for j in range(n_team):
-        if j == me or (j == goalie and prm[P_PASS_GOALIE] == 0.0):
+        ok, dx, dy = _receiver_offset(action, me, j, team, goalie, prm, half_length)
+        if not ok:
             continue
-        if action == PASS_CLOSEST:
-            dx = team[j, 0] - mx
-            dy = team[j, 1] - my
-        else:
-            dx = half_length - team[j, 0]
-            dy = team[j, 1]
         q = dx * dx + dy * dy
         if q < best_q:
             second_q = best_q
@@ -127,16 +132,14 @@ def pass_receiver(action, me, team, n_team, goalie, see_others, prm, half_length
             second_q = q
     if best < 0 or best_q * CLEAR < second_q:
         return best
-    # a near tie: hypot decides (the first of equals), as it always did
+    # a near tie: hypot decides, as it always did
     best = -1
     best_d = math.inf
     for j in range(n_team):
-        if j == me or (j == goalie and prm[P_PASS_GOALIE] == 0.0):
+        ok, dx, dy = _receiver_offset(action, me, j, team, goalie, prm, half_length)
+        if not ok:
             continue
-        if action == PASS_CLOSEST:
-            d = math.hypot(team[j, 0] - mx, team[j, 1] - my)
-        else:
-            d = math.hypot(half_length - team[j, 0], team[j, 1])
+        d = math.hypot(dx, dy)
         if d < best_d:
             best_d = d
             best = j
