@@ -12,9 +12,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
 
-from antsoccer.sim.fdlibm import atan2, sincos
+from antsoccer.sim.fdlibm import _compile_as_stack_array, atan2, sincos
+from antsoccer.sim.fdlibm_lanes import atan2_lanes, sincos_lanes
 from antsoccer.sim.jrandom import next_double, scramble_seed
 from antsoccer.sim.state import (
     BX,
@@ -329,34 +331,88 @@ def ball_step(st, ph):
         reset_ball(st, ph)
 
 
+def _lane_scratch():
+    return [0.0] * LANES
+
+
+#: Robots a tick's lanes hold: two sides of at most 11, rounded up to whole vectors.
+LANES = 24
+_compile_as_stack_array(_lane_scratch, types.float64, ir.DoubleType(), LANES)
+
+
 @njit(cache=True)
-def robot_step(st, ph, k):
-    """Turn robot k, then move it along its new heading; walls, collisions and the push."""
+def turn_all(st, ph, stx, sty):
+    """Turn every robot to its new heading and fill stx[k], sty[k] (m) with the step it
+    will try: the first part of each robot's move, which reads nothing but its own state,
+    so every robot's is computed side by side (the trig in vector lanes,
+    :mod:`antsoccer.sim.fdlibm_lanes`); :func:`robot_step` does the rest in scene order.
+
+    Turning is ``sett(ang)`` on the heading vector, keeping its cached direction (angle,
+    cos, sin): an unchanged vector keeps it; a direction equal to ``ang`` reuses sett's
+    own sine and cosine.  The velocity is ``setr(vec(hx, hy), speed)`` along that
+    direction, and the step is rebuilt from it: ``setr(vec(vx, vy), |v| dt)``."""
     r = st.robots
     c = st.commands
-    R = ph.robot_radius
+    n = ph.n_west + ph.n_east
+    ang = _lane_scratch()
+    s1 = _lane_scratch()
+    c1 = _lane_scratch()
+    hx = _lane_scratch()
+    hy = _lane_scratch()
+    d = _lane_scratch()
+    s2 = _lane_scratch()
+    c2 = _lane_scratch()
+    for k in range(n):
+        turn = best_turn(r[k, HT], c[k, C_HEADING])
+        turn = max(-ph.max_turn, min(ph.max_turn, turn))
+        ang[k] = normalize_rad(r[k, HT] + turn)
+    sincos_lanes(ang, s1, c1, n)
+    for k in range(n):
+        hx[k] = r[k, HR] * c1[k]
+        hy[k] = r[k, HR] * s1[k]
+    atan2_lanes(hy, hx, d, n)
+    sincos_lanes(d, s2, c2, n)
+    for k in range(n):
+        r[k, HT] = ang[k]
+        if hx[k] == r[k, HX] and hy[k] == r[k, HY]:
+            continue
+        r[k, HX] = hx[k]
+        r[k, HY] = hy[k]
+        r[k, DA] = d[k]
+        r[k, DC] = c1[k] if d[k] == ang[k] else c2[k]
+        r[k, DS] = s1[k] if d[k] == ang[k] else s2[k]
+    vx = hx
+    vy = hy
+    for k in range(n):
+        m = ph.max_speed * c[k, C_SPEED]
+        vx[k] = m * r[k, DC]
+        vy[k] = m * r[k, DS]
+    atan2_lanes(vy, vx, d, n)
     dt = ph.dt
-    turn = best_turn(r[k, HT], c[k, C_HEADING])
-    turn = max(-ph.max_turn, min(ph.max_turn, turn))
-    turn_heading_to(r, k, normalize_rad(r[k, HT] + turn))
-    # vel = setr(vec(hx, hy), speed): along the cached direction of the new heading vector
-    m = ph.max_speed * c[k, C_SPEED]
+    for k in range(n):
+        if vx[k] == 0.0 and vy[k] == 0.0:
+            stx[k] = vx[k]  # setr(vec(+-0, +-0), 0) keeps exactly these signed zeros
+            sty[k] = vy[k]
+            continue
+        if d[k] == r[k, DA]:
+            vs, vc = r[k, DS], r[k, DC]
+        else:
+            vs, vc = sincos(d[k])
+        sm = math.sqrt(vx[k] * vx[k] + vy[k] * vy[k]) * dt
+        stx[k] = sm * vc
+        sty[k] = sm * vs
+
+
+@njit(cache=True)
+def robot_step(st, ph, k, stx, sty):
+    """Move robot k, already turned by :func:`turn_all`, by its step (stx, sty) (m):
+    walls, corners, collisions with the robots before it in scene order, the push."""
+    r = st.robots
+    R = ph.robot_radius
+    m = ph.max_speed * st.commands[k, C_SPEED]
     vx = m * r[k, DC]
     vy = m * r[k, DS]
     speed = m
-    if vx == 0.0 and vy == 0.0:
-        stx = vx  # setr(vec(+-0, +-0), 0) keeps exactly these signed zeros
-        sty = vy
-    else:
-        # the step is rebuilt from the velocity's components: setr(vec(vx, vy), |v| dt)
-        vt = atan2(vy, vx)
-        if vt == r[k, DA]:
-            vs, vc = r[k, DS], r[k, DC]
-        else:
-            vs, vc = sincos(vt)
-        sm = math.sqrt(vx * vx + vy * vy) * dt
-        stx = sm * vc
-        sty = sm * vs
     px = r[k, RX]
     py = r[k, RY]
     tx = px + stx
@@ -417,8 +473,11 @@ def physics_step(st, ph, spots):
     control_phase(st, ph)
     ball_step(st, ph)
     goal = st.ints[I_GOAL] != 0
+    stx = _lane_scratch()
+    sty = _lane_scratch()
+    turn_all(st, ph, stx, sty)
     for k in range(ph.n_west + ph.n_east):
-        robot_step(st, ph, k)
+        robot_step(st, ph, k, stx[k], sty[k])
         if goal:
             place_robot(st, ph, spots, k)
     st.ints[I_TICK] += 1
