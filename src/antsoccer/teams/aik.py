@@ -40,8 +40,10 @@ from antsoccer.sim.fdlibm import (
     sin,
     sincos,
 )
+from antsoccer.sim.fdlibm_lanes import atan2_lanes, sincos_lanes
 from antsoccer.sim.sensing import (
     SENSE_SLACK,
+    SURFACE_RANGE,
     can_kick,
     ego_ball,
     ego_their_goal,
@@ -53,7 +55,7 @@ from antsoccer.sim.sensing import (
     surface_from_offset,
     team_range,
 )
-from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED
+from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED, I_TICK, RX, RY
 from antsoccer.sim.vec import PI, normalize_rad, setr, setr_xy, vlen
 
 FIELD_WIDTH = 1.525
@@ -73,6 +75,8 @@ WIDE = 1.1 * PI / 2.0  # the near-obstacle half arc (99 degrees)
 
 POOL = 32  # obstacles per freeDirection call (at most opponents + teammates)
 LIST_CAP = 1024
+PAIRS = 112  # ordered pairs of robots in a team of 11 (110), in whole 8-double vectors
+_CX, _CY, _T1, _S, _C, _SR, _CT = range(7)  # fmem's pair arrays (see team_centres)
 
 # ---------------------------------------------------------------------------------------
 # Java's Math.acos = StrictMath.acos = fdlibm's __ieee754_acos, bit for bit.
@@ -481,7 +485,7 @@ def centre_of_offset(dx, dy, surface_r):
 def centres(st, ph, k, rows, opponents):
     """Fill rows with the :func:`centre` of each surface vector of robot k's teammates
     (or opponents), in :func:`~antsoccer.sim.sensing.sense_robots` order; returns the
-    count.  AIKHomoG reads robots only as centres, so each is computed once per tick."""
+    count.  (:func:`team_centres` computes the teammates' for a whole team at once.)"""
     if opponents:
         n = sense_opponents(st, ph, k, rows, True)
     else:
@@ -495,6 +499,79 @@ def centres(st, ph, k, rows, opponents):
 
 
 @njit(cache=True)
+def _pair_array(fmem, i):
+    """fmem's i-th pair array (PAIRS doubles after the obstacle pool)."""
+    base = 2 * POOL + i * PAIRS
+    return fmem[base : base + PAIRS]
+
+
+@njit(cache=True)
+def team_centres(st, ph, side, fmem):
+    """:func:`centres` (k, teammates) of every robot k of the team, side by side: for each
+    ordered pair (a, b), a != b, at p = a (n - 1) + b - (b > a), fmem's pair arrays
+    receive the centre vector from robot a to b (x, y in _CX, _CY; angle in _CT) and the
+    surface length in _SR.  The same doubles as :func:`centres` (the surface vector is
+    vec -> setr -> vec, then setr to the centre), with each step's trig over every pair
+    in vector lanes (:mod:`antsoccer.sim.fdlibm_lanes`).  Returns the pair count."""
+    first, stop = team_range(ph, side)
+    r = st.robots
+    cx = _pair_array(fmem, _CX)
+    cy = _pair_array(fmem, _CY)
+    t1 = _pair_array(fmem, _T1)
+    sn = _pair_array(fmem, _S)
+    cs = _pair_array(fmem, _C)
+    sr = _pair_array(fmem, _SR)
+    ct = _pair_array(fmem, _CT)
+    p = 0
+    for a in range(first, stop):
+        for b in range(first, stop):
+            if a != b:
+                cx[p] = r[b, RX] - r[a, RX]
+                cy[p] = r[b, RY] - r[a, RY]
+                p += 1
+    atan2_lanes(cy, cx, t1, p)  # vec(dx, dy)'s angle
+    sincos_lanes(t1, sn, cs, p)
+    rs = ph.robot_radius
+    for i in range(p):
+        d = vlen(cx[i], cy[i])
+        m = 0.0 if d < rs else d - rs  # setr(d, |d| - R), floored at 0
+        cx[i] = m * cs[i]
+        cy[i] = m * sn[i]
+        sr[i] = vlen(cx[i], cy[i])
+    atan2_lanes(cy, cx, ct, p)  # the surface vector rebuilt: vec(x, y)'s angle
+    sincos_lanes(ct, sn, cs, p)
+    for i in range(p):
+        cx[i] = (sr[i] + R) * cs[i]  # centre = setr(s, |s| + R), R > 0
+        cy[i] = (sr[i] + R) * sn[i]
+    return p
+
+
+@njit(cache=True)
+def mate_centres(st, ph, k, rows, fmem):
+    """:func:`centres` (k, teammates) read from :func:`team_centres`' arrays: the same
+    rows, the same range rule and order, none on the first control call."""
+    if st.ints[I_TICK] == 0:
+        return 0
+    first, stop = team_range(ph, side_of(ph, k))
+    a = k - first
+    n = 0
+    for j in range(first, stop):
+        if j == k:
+            continue
+        b = j - first
+        p = a * (stop - first - 1) + b - (1 if b > a else 0)
+        s = fmem[2 * POOL + _SR * PAIRS + p]
+        if s >= SURFACE_RANGE:
+            continue
+        rows[n, 0] = fmem[2 * POOL + _CX * PAIRS + p]
+        rows[n, 1] = fmem[2 * POOL + _CY * PAIRS + p]
+        rows[n, 2] = s + R
+        rows[n, 3] = fmem[2 * POOL + _CT * PAIRS + p]
+        n += 1
+    return n
+
+
+@njit(cache=True)
 def decide_one(st, ph, k, west, mates, opps, fmem, imem):
     """(heading, speed, kick) of robot k.
 
@@ -503,7 +580,8 @@ def decide_one(st, ph, k, west, mates, opps, fmem, imem):
     kicking robot, freeDirection's vector for an unused aim) are not computed."""
     b = ego_ball(st, k)
     rs = ph.robot_radius
-    n_m = centres(st, ph, k, mates, False)
+    n_m = mate_centres(st, ph, k, mates, fmem)
+    fmem = fmem[: 2 * POOL]  # the obstacle pool
     if not is_closest_to_ball(b, mates, n_m, west):  # support
         px, py = position(st, k)
         fx, fy, fr = force(px, py, b, mates, n_m, west)
@@ -535,6 +613,8 @@ def decide_one(st, ph, k, west, mates, opps, fmem, imem):
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     west = side == 0
+    if st.ints[I_TICK] != 0:
+        team_centres(st, ph, side, fmem)
     for k in range(first, stop):
         h, s, kick = decide_one(st, ph, k, west, mates, opps, fmem, imem)
         st.commands[k, C_HEADING] = h
@@ -543,5 +623,6 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
 
 
 def make_memory(cfg, side: int, seed: int):
-    """Scratch for freeDirection: fmem = obstacle pool (lefts, rights), imem = the list."""
-    return np.zeros(2 * POOL), np.zeros(LIST_CAP, np.int64)
+    """Scratch: fmem = freeDirection's obstacle pool (lefts, rights), then the pair
+    arrays of :func:`team_centres`; imem = the obstacle list."""
+    return np.zeros(2 * POOL + 7 * PAIRS), np.zeros(LIST_CAP, np.int64)
