@@ -18,6 +18,7 @@ import math
 from numba import njit
 
 from antsoccer.sim.fdlibm import atan2
+from antsoccer.sim.fdlibm_lanes import atan2_lanes, sincos_lanes
 from antsoccer.sim.physics import can_kick as _can_kick
 from antsoccer.sim.state import BX, BY, HT, I_JUST_SCORED, I_LAST_TOUCH, I_TICK, RX, RY
 from antsoccer.sim.vec import PI, clip_rad, setr, setr_xy, vec, vlen
@@ -361,3 +362,52 @@ def sense_robot_centres(st, ph, k, mates, opps):
             opps[n_o, 1] = dy
             n_o += 1
     return n_m, n_o
+
+
+#: Ordered pairs of robots in a team of 11 (110), in whole 8-double vectors.
+PAIRS = 112
+#: Rows of :func:`team_surfaces`' float64[PAIR_ROWS, PAIRS] array: the surface vector
+#: (x, y, length, angle) from robot a to robot b, and the angle of the centre offset with
+#: its sine and cosine (from which the surface vector was made).
+SX, SY, SR, ST, OT, OS, OC = range(7)
+PAIR_ROWS = 7
+
+
+@njit(cache=True)
+def pair_index(n, a, b):
+    """Column of the ordered pair (a, b), a != b, of a team of n (indices within the team)."""
+    return a * (n - 1) + b - (1 if b > a else 0)
+
+
+@njit(cache=True)
+def team_surfaces(st, ph, side, pairs):
+    """:func:`surface_vector` (a, b) for every ordered pair of the side's robots, side by
+    side: the same doubles (vec of the offset, setr to its length less R (0 inside R),
+    vec again), with each step's trig over every pair in vector lanes
+    (:mod:`antsoccer.sim.fdlibm_lanes`), into pairs' columns (:func:`pair_index`; rows
+    SX..OC).  Returns the pair count."""
+    first, stop = team_range(ph, side)
+    r = st.robots
+    sx = pairs[SX]
+    sy = pairs[SY]
+    p = 0
+    for a in range(first, stop):
+        for b in range(first, stop):
+            if a != b:
+                sx[p] = r[b, RX] - r[a, RX]
+                sy[p] = r[b, RY] - r[a, RY]
+                p += 1
+    atan2_lanes(sy, sx, pairs[OT], p)
+    sincos_lanes(pairs[OT], pairs[OS], pairs[OC], p)
+    R = ph.robot_radius
+    sr = pairs[SR]
+    os_ = pairs[OS]
+    oc = pairs[OC]
+    for i in range(p):
+        d = vlen(sx[i], sy[i])
+        m = 0.0 if d < R else d - R
+        sx[i] = m * oc[i]
+        sy[i] = m * os_[i]
+        sr[i] = vlen(sx[i], sy[i])
+    atan2_lanes(sy, sx, pairs[ST], p)
+    return p

@@ -40,13 +40,20 @@ from antsoccer.sim.fdlibm import (
     sin,
     sincos,
 )
-from antsoccer.sim.fdlibm_lanes import atan2_lanes, sincos_lanes
+from antsoccer.sim.fdlibm_lanes import sincos_lanes
 from antsoccer.sim.sensing import (
+    OC,
+    OS,
+    PAIR_ROWS,
+    PAIRS,
     SENSE_SLACK,
+    SR,
+    ST,
     SURFACE_RANGE,
     can_kick,
     ego_ball,
     ego_their_goal,
+    pair_index,
     position,
     sense_mates,
     sense_opponents,
@@ -54,8 +61,9 @@ from antsoccer.sim.sensing import (
     side_of,
     surface_from_offset,
     team_range,
+    team_surfaces,
 )
-from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED, I_TICK, RX, RY
+from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED, I_TICK
 from antsoccer.sim.vec import PI, normalize_rad, setr, setr_xy, vlen
 
 FIELD_WIDTH = 1.525
@@ -75,8 +83,6 @@ WIDE = 1.1 * PI / 2.0  # the near-obstacle half arc (99 degrees)
 
 POOL = 32  # obstacles per freeDirection call (at most opponents + teammates)
 LIST_CAP = 1024
-PAIRS = 112  # ordered pairs of robots in a team of 11 (110), in whole 8-double vectors
-_CX, _CY, _T1, _S, _C, _SR, _CT = range(7)  # fmem's pair arrays (see team_centres)
 
 # ---------------------------------------------------------------------------------------
 # Java's Math.acos = StrictMath.acos = fdlibm's __ieee754_acos, bit for bit.
@@ -499,51 +505,29 @@ def centres(st, ph, k, rows, opponents):
 
 
 @njit(cache=True)
-def _pair_array(fmem, i):
-    """fmem's i-th pair array (PAIRS doubles after the obstacle pool)."""
-    base = 2 * POOL + i * PAIRS
-    return fmem[base : base + PAIRS]
+def _pairs(fmem):
+    """fmem's pair arrays, float64[PAIR_ROWS + 2, PAIRS]: :func:`team_surfaces`' rows,
+    then the centre vectors' x and y (after the obstacle pool)."""
+    return fmem[2 * POOL :].reshape(PAIR_ROWS + 2, PAIRS)
+
+
+_CX = PAIR_ROWS
+_CY = PAIR_ROWS + 1
 
 
 @njit(cache=True)
 def team_centres(st, ph, side, fmem):
-    """:func:`centres` (k, teammates) of every robot k of the team, side by side: for each
-    ordered pair (a, b), a != b, at p = a (n - 1) + b - (b > a), fmem's pair arrays
-    receive the centre vector from robot a to b (x, y in _CX, _CY; angle in _CT) and the
-    surface length in _SR.  The same doubles as :func:`centres` (the surface vector is
-    vec -> setr -> vec, then setr to the centre), with each step's trig over every pair
-    in vector lanes (:mod:`antsoccer.sim.fdlibm_lanes`).  Returns the pair count."""
-    first, stop = team_range(ph, side)
-    r = st.robots
-    cx = _pair_array(fmem, _CX)
-    cy = _pair_array(fmem, _CY)
-    t1 = _pair_array(fmem, _T1)
-    sn = _pair_array(fmem, _S)
-    cs = _pair_array(fmem, _C)
-    sr = _pair_array(fmem, _SR)
-    ct = _pair_array(fmem, _CT)
-    p = 0
-    for a in range(first, stop):
-        for b in range(first, stop):
-            if a != b:
-                cx[p] = r[b, RX] - r[a, RX]
-                cy[p] = r[b, RY] - r[a, RY]
-                p += 1
-    atan2_lanes(cy, cx, t1, p)  # vec(dx, dy)'s angle
-    sincos_lanes(t1, sn, cs, p)
-    rs = ph.robot_radius
-    for i in range(p):
-        d = vlen(cx[i], cy[i])
-        m = 0.0 if d < rs else d - rs  # setr(d, |d| - R), floored at 0
-        cx[i] = m * cs[i]
-        cy[i] = m * sn[i]
-        sr[i] = vlen(cx[i], cy[i])
-    atan2_lanes(cy, cx, ct, p)  # the surface vector rebuilt: vec(x, y)'s angle
-    sincos_lanes(ct, sn, cs, p)
-    for i in range(p):
-        cx[i] = (sr[i] + R) * cs[i]  # centre = setr(s, |s| + R), R > 0
-        cy[i] = (sr[i] + R) * sn[i]
-    return p
+    """:func:`centres` (k, teammates) of every robot k of the team, side by side: the
+    surface vectors of :func:`~antsoccer.sim.sensing.team_surfaces`, each then set to
+    its length + R along its angle (the trig in vector lanes), into fmem's pair arrays."""
+    pairs = _pairs(fmem)
+    n = team_surfaces(st, ph, side, pairs)
+    # the offset's sine and cosine are no longer needed: reuse their rows
+    sincos_lanes(pairs[ST], pairs[OS], pairs[OC], n)
+    for i in range(n):
+        m = pairs[SR, i] + R  # centre = setr(s, |s| + R), R > 0
+        pairs[_CX, i] = m * pairs[OC, i]
+        pairs[_CY, i] = m * pairs[OS, i]
 
 
 @njit(cache=True)
@@ -552,21 +536,19 @@ def mate_centres(st, ph, k, rows, fmem):
     rows, the same range rule and order, none on the first control call."""
     if st.ints[I_TICK] == 0:
         return 0
+    pairs = _pairs(fmem)
     first, stop = team_range(ph, side_of(ph, k))
-    a = k - first
     n = 0
     for j in range(first, stop):
         if j == k:
             continue
-        b = j - first
-        p = a * (stop - first - 1) + b - (1 if b > a else 0)
-        s = fmem[2 * POOL + _SR * PAIRS + p]
-        if s >= SURFACE_RANGE:
+        p = pair_index(stop - first, k - first, j - first)
+        if pairs[SR, p] >= SURFACE_RANGE:
             continue
-        rows[n, 0] = fmem[2 * POOL + _CX * PAIRS + p]
-        rows[n, 1] = fmem[2 * POOL + _CY * PAIRS + p]
-        rows[n, 2] = s + R
-        rows[n, 3] = fmem[2 * POOL + _CT * PAIRS + p]
+        rows[n, 0] = pairs[_CX, p]
+        rows[n, 1] = pairs[_CY, p]
+        rows[n, 2] = pairs[SR, p] + R
+        rows[n, 3] = pairs[ST, p]
         n += 1
     return n
 
@@ -625,4 +607,4 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
 def make_memory(cfg, side: int, seed: int):
     """Scratch: fmem = freeDirection's obstacle pool (lefts, rights), then the pair
     arrays of :func:`team_centres`; imem = the obstacle list."""
-    return np.zeros(2 * POOL + 7 * PAIRS), np.zeros(LIST_CAP, np.int64)
+    return np.zeros(2 * POOL + (PAIR_ROWS + 2) * PAIRS), np.zeros(LIST_CAP, np.int64)
