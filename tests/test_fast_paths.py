@@ -13,7 +13,15 @@ from hypothesis import strategies as st
 from test_properties import legal
 
 from antsoccer.config import MatchConfig
-from antsoccer.sim.sensing import position, sense_robots, sense_side_offsets, side_of
+from antsoccer.sim.sensing import (
+    PAIR_ROWS,
+    PAIRS,
+    position,
+    sense_robots,
+    sense_side_offsets,
+    side_of,
+    team_surfaces,
+)
 from antsoccer.sim.state import I_TICK
 from antsoccer.sim.vec import vec
 from antsoccer.sim.world import World
@@ -66,12 +74,12 @@ def test_brian_closest_is_the_readable_one(w, p):
 @given(full_field())
 def test_schema_steering_is_the_readable_one(w):
     mates, opps = np.zeros((10, 4)), np.zeros((10, 4))
-    angles = [np.zeros(25), np.zeros(25)]
-    n = [schema_demo.pair_angles(w.st, w.ph, side, angles[side]) for side in (0, 1)]
-    assert n == [5, 5]
+    pairs = [np.zeros((PAIR_ROWS, PAIRS)), np.zeros((PAIR_ROWS, PAIRS))]
+    n = [team_surfaces(w.st, w.ph, side, pairs[side]) for side in (0, 1)]
+    assert n == [20, 20]
     for k in range(10):
         slow = np.array(schema_demo.steer(w.st, w.ph, k, mates, opps)).tobytes()
-        shared = schema_demo.steer_sc(w.st, w.ph, k, angles[k // 5], 5)
-        alone = schema_demo.steer_sc(w.st, w.ph, k, angles[0], 0)
+        shared = schema_demo.steer_sc(w.st, w.ph, k, pairs[k // 5], 20)
+        alone = schema_demo.steer_sc(w.st, w.ph, k, pairs[0], 0)
         assert np.array(shared).tobytes() == slow, k  # bit for bit
         assert np.array(alone).tobytes() == slow, k

@@ -195,18 +195,3 @@ def test_sincos_is_bit_exact(vectors, name):
     py = np.array([fdlibm.sincos(v)[part] for v in x.tolist()])
     bad = mismatches((args,), py, want)
     assert not bad, report(f"python sincos ({name})", bad, want.size)
-
-
-@settings(max_examples=3000, deadline=None)
-@given(st.floats(allow_nan=True, allow_infinity=True), st.floats(allow_nan=True,
-                                                                 allow_infinity=True))
-def test_atan2_pair_is_atan2_both_ways_bit_for_bit(y, x):
-    import struct
-
-    from antsoccer.sim.fdlibm import atan2, atan2_pair
-
-    def bits(v):
-        return struct.pack("<d", v)
-
-    a, b = atan2_pair(y, x)
-    assert bits(a) == bits(atan2(y, x)) and bits(b) == bits(atan2(-y, -x))

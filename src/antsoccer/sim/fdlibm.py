@@ -722,25 +722,3 @@ def atan2(y, x):
     if hx < 0:
         z = _PI - (z - _PI_LO)
     return -z if hy < 0 else z
-
-
-@register_jitable(error_model="numpy")
-def atan2_pair(y, x):
-    """``(atan2(y, x), atan2(-y, -x))`` with one ``atan``: the angles of a vector and of its
-    opposite (the offsets between two robots seen from each).
-
-    fdlibm's atan2 of finite non-zero arguments with exponents less than 61 apart is
-    atan(|y/x|), then the quadrant fix from the signs; negating both arguments changes
-    neither |y/x| nor the exponents, only the signs.  Anything else (zeros, infinities,
-    NaN, x = +-1, far-apart exponents) takes two full calls."""
-    if (x != x or y != y or x == 0.0 or y == 0.0 or x == 1.0 or x == -1.0
-            or abs(x) == math.inf or abs(y) == math.inf):
-        return atan2(y, x), atan2(-y, -x)
-    k = ((_high_word(y) & 0x7FFFFFFF) - (_high_word(x) & 0x7FFFFFFF)) >> 20
-    if k > 60 or k < -60:
-        return atan2(y, x), atan2(-y, -x)
-    z = atan(abs(y / x))
-    far = _PI - (z - _PI_LO)  # the result's magnitude for a negative x
-    a = far if x < 0.0 else z
-    b = z if x < 0.0 else far
-    return (-a if y < 0.0 else a), (b if y < 0.0 else -b)

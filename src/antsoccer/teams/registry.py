@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from antsoccer.errors import UnknownTeamError
-from antsoccer.teams import aik, braitenberg, dispatch, market
+from antsoccer.teams import aik, braitenberg, dispatch, market, schema_demo
 
 
 def no_memory(cfg, side: int, seed: int):
@@ -90,7 +90,8 @@ register(TeamSpec("gotoball", "GoToBall: everyone drives at the ball and kicks w
 register(TeamSpec("basic", "BasicTeam: role spots round the ball, a goalie, kicks whenever it can",
                   dispatch.BASIC, aliases=("basicteam",)))
 register(TeamSpec("schema", "SchemaDemo: Clay motor schemas (get behind the ball, avoid teammates)",
-                  dispatch.SCHEMA, aliases=("schemademo",)))
+                  dispatch.SCHEMA, aliases=("schemademo",),
+                  make_memory=schema_demo.make_memory))
 register(TeamSpec("brian", "BrianTeam: homogeneous dribblers that shoot from near (+-0.685, 0)",
                   dispatch.BRIAN, aliases=("brianteam",)))
 register(TeamSpec("aik", "AIKHomoG: attackers with free-direction aiming, force-field supporters",

@@ -17,8 +17,8 @@ delta = 0 -> counter-clockwise rule.
 
 import math
 
-from llvmlite import ir
-from numba import njit, types
+import numpy as np
+from numba import njit
 
 from antsoccer.behaviors.clay import (
     HUGE,
@@ -35,9 +35,18 @@ from antsoccer.behaviors.clay import (
     weighted_sum2,
     weighted_sum3,
 )
-from antsoccer.sim.fdlibm import _compile_as_stack_array, atan2, atan2_pair, sincos
+from antsoccer.sim.fdlibm import atan2, sincos
 from antsoccer.sim.sensing import (
+    OC,
+    OS,
+    OT,
+    PAIR_ROWS,
+    PAIRS,
+    SR,
+    ST,
     SURFACE_RANGE,
+    SX,
+    SY,
     can_kick,
     ego_ball,
     ego_ball_xy,
@@ -45,10 +54,12 @@ from antsoccer.sim.sensing import (
     ego_our_goal_xy,
     ego_their_goal,
     ego_their_goal_xy,
+    pair_index,
     player_number,
     sense_robots,
     side_of,
     team_range,
+    team_surfaces,
     time_ms,
 )
 from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED, I_TICK, RX, RY
@@ -90,52 +101,15 @@ def steer(st, ph, k, mates, opps):
     return weighted_sum2(0.8, av, 1.0, linear_attraction(ss, 0.0, 0.0))
 
 
-NMAX = 11  # robots a side
-
-
-def _pair_scratch():
-    return [0.0] * (NMAX * NMAX)
-
-
-_compile_as_stack_array(_pair_scratch, types.float64, ir.DoubleType(), NMAX * NMAX)
-
-
 @njit(cache=True)
-def pair_angles(st, ph, side, out):
-    """Fill out[a * n + b] with the angle (atan2) of the offset from the team's a-th robot
-    to its b-th, for every ordered pair, one ``atan`` per pair (the offset back is the
-    exact negation of a non-zero difference: :func:`~antsoccer.sim.fdlibm.atan2_pair`).
-    Returns n, or 0 when out is too small (then :func:`avoid_mates_sc` computes every
-    angle itself)."""
-    first, stop = team_range(ph, side)
-    n = stop - first
-    if n * n > out.shape[0]:
-        return 0
-    r = st.robots
-    for a in range(n):
-        for b in range(a + 1, n):
-            ka = first + a
-            kb = first + b
-            dx = r[kb, RX] - r[ka, RX]
-            dy = r[kb, RY] - r[ka, RY]
-            if dx != 0.0 and dy != 0.0:
-                tab, tba = atan2_pair(dy, dx)
-            else:  # x - x is +0 both ways: the offset back is not the negation
-                tab = atan2(dy, dx)
-                tba = atan2(r[ka, RY] - r[kb, RY], r[ka, RX] - r[kb, RX])
-            out[a * n + b] = tab
-            out[b * n + a] = tba
-    return n
-
-
-@njit(cache=True)
-def avoid_mates_sc(st, ph, k, sphere, safety, angles, n_angles):
+def avoid_mates_sc(st, ph, k, sphere, safety, pairs, n_pairs):
     """:func:`~antsoccer.behaviors.clay.avoid` of the teammates' surface vectors, bit for
     bit, in one pass over the teammates (angles only for those inside ``sphere``), each
     surface vector's sine and cosine reused where its rebuilt angle is the same; returns
     (avoid vector, t, sin t, cos t), t the angle the capped sum was rescaled along (nan
-    when not capped).  The offsets' angles come from
-    :func:`pair_angles` (``angles``, of a team of ``n_angles``; 0: none)."""
+    when not capped).  The surface vectors come from
+    :func:`~antsoccer.sim.sensing.team_surfaces` (``pairs``, n_pairs > 0) or are computed
+    here (n_pairs = 0)."""
     ax = 0.0
     ay = 0.0
     max_mag = 0.0
@@ -146,19 +120,26 @@ def avoid_mates_sc(st, ph, k, sphere, safety, angles, n_angles):
         for j in range(first, stop):
             if j == k:
                 continue
-            # surface_from_offset(dx, dy, R), keeping sincos of the offset's angle
-            dx = r[j, RX] - r[k, RX]
-            dy = r[j, RY] - r[k, RY]
-            d = math.sqrt(dx * dx + dy * dy)
-            if n_angles > 0:
-                t = angles[(k - first) * n_angles + (j - first)]
-            else:
+            if n_pairs > 0:
+                p = pair_index(stop - first, k - first, j - first)
+                t = pairs[OT, p]
+                s = pairs[OS, p]
+                c = pairs[OC, p]
+                x = pairs[SX, p]
+                y = pairs[SY, p]
+                rr = pairs[SR, p]
+                ts = pairs[ST, p]
+            else:  # surface_from_offset(dx, dy, R), keeping sincos of the offset's angle
+                dx = r[j, RX] - r[k, RX]
+                dy = r[j, RY] - r[k, RY]
+                d = vlen(dx, dy)
                 t = atan2(dy, dx)
-            s, c = sincos(t)
-            m0 = 0.0 if d < R else d - R
-            x = m0 * c
-            y = m0 * s
-            rr = vlen(x, y)
+                s, c = sincos(t)
+                m0 = 0.0 if d < R else d - R
+                x = m0 * c
+                y = m0 * s
+                rr = vlen(x, y)
+                ts = math.nan  # computed below, where it is read
             if rr >= SURFACE_RANGE:
                 continue
             if rr < safety:
@@ -167,7 +148,9 @@ def avoid_mates_sc(st, ph, k, sphere, safety, angles, n_angles):
                 m = -1.0 * (sphere - rr) / (sphere - safety)
             else:
                 continue  # m = 0: a zero-length term
-            s2, c2 = sincos_as(atan2(y, x), t, s, c)  # jsetr(o, m) along o's angle
+            if n_pairs == 0:
+                ts = atan2(y, x)
+            s2, c2 = sincos_as(ts, t, s, c)  # jsetr(o, m) along o's angle
             if abs(m) > max_mag:
                 max_mag = abs(m)
             ax = ax + m * c2
@@ -180,12 +163,12 @@ def avoid_mates_sc(st, ph, k, sphere, safety, angles, n_angles):
 
 
 @njit(cache=True)
-def steer_sc(st, ph, k, angles, n_angles):
+def steer_sc(st, ph, k, pairs, n_pairs):
     """:func:`steer`, bit for bit, computing only the angles that are read (``x if r > 0
     else old`` keeps TeamBots' zero-length rule), sensing teammates only where Avoid reads
     them (opponents never), and reusing sines and cosines where Clay's rebuilt angles come
     out the same (see :mod:`antsoccer.behaviors.clay`), with the teammate offsets' angles
-    of :func:`pair_angles` (n_angles = 0: none)."""
+    of :func:`~antsoccer.sim.sensing.team_surfaces` (n_pairs = 0: none)."""
     bx, by = ego_ball_xy(st, k)
     ogx, ogy = ego_our_goal_xy(st, ph, k)
     tgx, tgy = ego_their_goal_xy(st, ph, k)
@@ -197,7 +180,7 @@ def steer_sc(st, ph, k, angles, n_angles):
         ht = atan2(sy, sx) if sr > 0.0 else atan2(ogy, ogx)
         hs, hc = sincos(ht)
         h = vec((sr * 0.5) * hc, (sr * 0.5) * hs)  # setr_xy(ht, sr / 2)
-        av, t, s, c = avoid_mates_sc(st, ph, k, AVOID_SPHERE, AVOID_SAFETY, angles, n_angles)
+        av, t, s, c = avoid_mates_sc(st, ph, k, AVOID_SPHERE, AVOID_SAFETY, pairs, n_pairs)
         x, y = weighted_add_sc(0.0, 0.0, 0.8, av, t, s, c)
         sw, t, s, c = swirl_vv_sc(b, h[3], SWIRL_SPHERE, SWIRL_SAFETY)
         x, y = weighted_add_sc(x, y, 1.2, sw, t, s, c)
@@ -218,7 +201,7 @@ def steer_sc(st, ph, k, angles, n_angles):
     ssy = jy + by
     ssr = vlen(ssx, ssy)
     ss = (ssx, ssy, ssr, atan2(ssy, ssx) if ssr > 0.0 else qt)
-    av, t, s, c = avoid_mates_sc(st, ph, k, AVOID_SPHERE, AVOID_SAFETY, angles, n_angles)
+    av, t, s, c = avoid_mates_sc(st, ph, k, AVOID_SPHERE, AVOID_SAFETY, pairs, n_pairs)
     x, y = weighted_add_sc(0.0, 0.0, 0.8, av, t, s, c)
     la, s, c = unit_along_sc(ss, math.nan, 0.0, 0.0)
     x, y = weighted_add_sc(x, y, 1.0, la, ss[3], s, c)
@@ -229,12 +212,18 @@ def steer_sc(st, ph, k, angles, n_angles):
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     t0 = time_ms(st, ph) == 0
-    angles = _pair_scratch()
-    n_angles = 0 if t0 else pair_angles(st, ph, side, angles)
+    ok = fmem.size >= PAIR_ROWS * PAIRS  # memory from make_memory (else: per robot)
+    pairs = fmem[: PAIR_ROWS * PAIRS if ok else 0].reshape(PAIR_ROWS if ok else 0, PAIRS)
+    n_pairs = team_surfaces(st, ph, side, pairs) if ok and not t0 else 0
     for k in range(first, stop):
         # steer's result is already rebuilt (rebuilding again changes nothing), and
         # jsetr(out, 1) keeps the angle: only the speed is capped
-        out = (1.0, 0.0, 1.0, 0.0) if t0 else steer_sc(st, ph, k, angles, n_angles)
+        out = (1.0, 0.0, 1.0, 0.0) if t0 else steer_sc(st, ph, k, pairs, n_pairs)
         st.commands[k, C_HEADING] = out[3]
         st.commands[k, C_SPEED] = 1.0 if out[2] > 1.0 else out[2]
         st.commands[k, C_KICK] = 1.0 if can_kick(st, ph, k) else 0.0
+
+
+def make_memory(cfg, side: int, seed: int):
+    """Scratch: fmem = :func:`~antsoccer.sim.sensing.team_surfaces`' pair arrays."""
+    return np.zeros(PAIR_ROWS * PAIRS), np.zeros(1, np.int64)
