@@ -504,13 +504,9 @@ def centres(st, ph, k, rows, opponents):
     return n
 
 
-@njit(cache=True)
-def _pairs(fmem):
-    """fmem's pair arrays, float64[PAIR_ROWS + 2, PAIRS]: :func:`team_surfaces`' rows,
-    then the centre vectors' x and y (after the obstacle pool)."""
-    return fmem[2 * POOL :].reshape(PAIR_ROWS + 2, PAIRS)
-
-
+# fmem after the obstacle pool: float64[PAIR_ROWS + 2, PAIRS], team_surfaces' rows, then
+# the centre vectors' x and y (reshaped where used: kernels compiled without numba's
+# allocator cannot return array views)
 _CX = PAIR_ROWS
 _CY = PAIR_ROWS + 1
 
@@ -520,7 +516,7 @@ def team_centres(st, ph, side, fmem):
     """:func:`centres` (k, teammates) of every robot k of the team, side by side: the
     surface vectors of :func:`~antsoccer.sim.sensing.team_surfaces`, each then set to
     its length + R along its angle (the trig in vector lanes), into fmem's pair arrays."""
-    pairs = _pairs(fmem)
+    pairs = fmem[2 * POOL :].reshape(PAIR_ROWS + 2, PAIRS)
     n = team_surfaces(st, ph, side, pairs)
     # the offset's sine and cosine are no longer needed: reuse their rows
     sincos_lanes(pairs[ST], pairs[OS], pairs[OC], n)
@@ -536,7 +532,7 @@ def mate_centres(st, ph, k, rows, fmem):
     rows, the same range rule and order, none on the first control call."""
     if st.ints[I_TICK] == 0:
         return 0
-    pairs = _pairs(fmem)
+    pairs = fmem[2 * POOL :].reshape(PAIR_ROWS + 2, PAIRS)
     first, stop = team_range(ph, side_of(ph, k))
     n = 0
     for j in range(first, stop):
