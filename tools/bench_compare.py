@@ -1,0 +1,67 @@
+"""Compare the bench cases' speed of two source trees, run alternately on this machine.
+
+On a shared, noisy machine two benchmark runs minutes apart can differ by 2x; running the
+old and the new code in turns, several rounds, and keeping each one's best run makes the
+comparison fair.  Each round runs every bench case (``antsoccer.bench.measure_case``) in
+a fresh process per tree::
+
+    git worktree add /tmp/old HEAD~3          # the code to compare against
+    python tools/bench_compare.py /tmp/old/src --rounds 3 --seconds 3
+
+prints, per case, the best simulated seconds per wall second of each tree and their ratio
+(new / old; the pure-Python reference world is measured in each run too, as a check that
+the machine stayed alike).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parents[1] / "src"
+
+CHILD = """
+import json, sys
+from antsoccer.bench import available_cases, measure_case, measure_reference
+out = {"reference": measure_reference()["sim_seconds_per_wall_second"]}
+for w, e in available_cases():
+    out[f"{w} vs {e}"] = measure_case(w, e, min_seconds=float(sys.argv[1]))[
+        "sim_seconds_per_wall_second"]
+print(json.dumps(out))
+"""
+
+
+def run_tree(src: Path, seconds: float) -> dict:
+    env = dict(os.environ, PYTHONPATH=str(src))
+    done = subprocess.run([sys.executable, "-c", CHILD, str(seconds)], env=env, check=True,
+                          capture_output=True, text=True)
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("old_src", type=Path, help="the other tree's src/ folder")
+    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--seconds", type=float, default=3.0, help="wall seconds per case")
+    args = ap.parse_args(argv)
+    if not (args.old_src / "antsoccer" / "__init__.py").is_file():
+        ap.error(f"{args.old_src} holds no antsoccer package")
+    best: dict[str, dict[str, float]] = {"old": {}, "new": {}}
+    for r in range(args.rounds):
+        for name, src in (("old", args.old_src), ("new", HERE)):
+            print(f"  round {r + 1}/{args.rounds}: {name} ...", file=sys.stderr)
+            for case, v in run_tree(src, args.seconds).items():
+                best[name][case] = max(best[name].get(case, 0.0), v)
+    print(f"{'case':28s} {'old':>10s} {'new':>10s} {'new/old':>8s}")
+    for case, old in best["old"].items():
+        new = best["new"].get(case, float("nan"))
+        print(f"{case:28s} {old:10,.0f} {new:10,.0f} {new / old:8.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
