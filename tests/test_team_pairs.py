@@ -26,13 +26,16 @@ from antsoccer.sim.world import World
 from antsoccer.teams import aik
 
 coords = st.floats(-1.5, 1.5, allow_nan=False)
+# inside the walls less a robot radius (AIKHomoG's wall forces divide by the distance)
+xs = st.floats(-1.3, 1.3, allow_nan=False)
+ys = st.floats(-0.7, 0.7, allow_nan=False)
 
 
 @st.composite
-def teams(draw):
+def teams(draw, xs=coords, ys=coords):
     n_west = draw(st.integers(1, 11))
     n_east = draw(st.integers(0, 11))
-    pts = draw(st.lists(st.tuples(coords, coords), min_size=n_west + n_east,
+    pts = draw(st.lists(st.tuples(xs, ys), min_size=n_west + n_east,
                         max_size=n_west + n_east))
     if draw(st.booleans()) and len(pts) > 1:  # two robots on one spot, one a hair off
         pts[1] = pts[0]
@@ -104,3 +107,21 @@ def test_aik_team_centres_are_each_robots_centres(t):
         fmem, _ = aik.make_memory(None, side, 0)
         assert _centres_both_ways(w.st, w.ph, side, fmem, np.zeros((11, 4)),
                                   np.zeros((11, 4))) == 0
+
+
+@settings(max_examples=60, deadline=None)
+@given(teams(xs, ys), xs, ys)
+def test_aik_decides_alike_with_or_without_its_pair_memory(t, bx, by):
+    """With memory of its own make_memory AIKHomoG reads the team's pair arrays; with any
+    other (only an obstacle pool) it senses robot by robot: the same commands."""
+    w = world(*t)
+    w.place_ball(bx, by, 0.0, 0.0)
+    n = t[0] + t[1]
+    out = []
+    for fmem in (aik.make_memory(None, 0, 0)[0], np.zeros(2 * aik.POOL)):
+        w.st.commands[:] = 0.0
+        for side in (0, 1):
+            aik.decide(w.st, w.ph, side, fmem, np.zeros(aik.LIST_CAP, np.int64),
+                       np.zeros((n, 2), np.int64), np.zeros((22, 4)), np.zeros((22, 4)))
+        out.append(w.st.commands.copy())
+    assert out[0].tobytes() == out[1].tobytes()

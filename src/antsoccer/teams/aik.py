@@ -509,6 +509,7 @@ def centres(st, ph, k, rows, opponents):
 # allocator cannot return array views)
 _CX = PAIR_ROWS
 _CY = PAIR_ROWS + 1
+MEMORY = 2 * POOL + (PAIR_ROWS + 2) * PAIRS  # fmem's size
 
 
 @njit(cache=True)
@@ -550,15 +551,17 @@ def mate_centres(st, ph, k, rows, fmem):
 
 
 @njit(cache=True)
-def decide_one(st, ph, k, west, mates, opps, fmem, imem):
-    """(heading, speed, kick) of robot k.
+def decide_one(st, ph, k, west, mates, opps, fmem, imem, shared):
+    """(heading, speed, kick) of robot k (teammates from :func:`team_centres`' arrays if
+    ``shared``, else sensed here).
 
     Opponents are sensed only where freeDirection reads them (as offsets, made exact one
     by one as it needs them), and pure results that are not read (the kick position of a
     kicking robot, freeDirection's vector for an unused aim) are not computed."""
     b = ego_ball(st, k)
     rs = ph.robot_radius
-    n_m = mate_centres(st, ph, k, mates, fmem)
+    # teammates: from the team's pair arrays (shared) or robot by robot, the same rows
+    n_m = mate_centres(st, ph, k, mates, fmem) if shared else centres(st, ph, k, mates, False)
     fmem = fmem[: 2 * POOL]  # the obstacle pool
     if not is_closest_to_ball(b, mates, n_m, west):  # support
         px, py = position(st, k)
@@ -591,10 +594,11 @@ def decide_one(st, ph, k, west, mates, opps, fmem, imem):
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     west = side == 0
-    if st.ints[I_TICK] != 0:
+    shared = fmem.size >= MEMORY  # memory from make_memory (else: robot by robot)
+    if shared and st.ints[I_TICK] != 0:
         team_centres(st, ph, side, fmem)
     for k in range(first, stop):
-        h, s, kick = decide_one(st, ph, k, west, mates, opps, fmem, imem)
+        h, s, kick = decide_one(st, ph, k, west, mates, opps, fmem, imem, shared)
         st.commands[k, C_HEADING] = h
         st.commands[k, C_SPEED] = s
         st.commands[k, C_KICK] = 1.0 if kick else 0.0
@@ -603,4 +607,4 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
 def make_memory(cfg, side: int, seed: int):
     """Scratch: fmem = freeDirection's obstacle pool (lefts, rights), then the pair
     arrays of :func:`team_centres`; imem = the obstacle list."""
-    return np.zeros(2 * POOL + (PAIR_ROWS + 2) * PAIRS), np.zeros(LIST_CAP, np.int64)
+    return np.zeros(MEMORY), np.zeros(LIST_CAP, np.int64)
