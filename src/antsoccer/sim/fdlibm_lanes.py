@@ -22,7 +22,8 @@ domain gets the scalar function in a second, rarely taken, pass.  The common dom
   is its table-free form (:func:`~antsoccer.sim.fdlibm.atan`: the interval's constants
   by selects).
 
-The arrays are float64[>= n]; nothing is allocated.  tests/test_fdlibm.py compares every
+The arrays are float64[>= padded(n)]; an output must not be one of the inputs (the
+second pass reads the inputs again); nothing is allocated.  tests/test_fdlibm.py compares every
 element with the scalar functions, on random and edge-case arguments.
 """
 
