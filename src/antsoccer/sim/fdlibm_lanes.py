@@ -17,14 +17,14 @@ domain gets the scalar function in a second, rarely taken, pass.  The common dom
   is the same arithmetic as fdlibm's special n = +-1 case (1 * pio2_1 is exact, and the
   negative case is the mirror image, IEEE rounding being symmetric).  For |x| <= pi/4 no
   reduction, and the kernels' y = 0 forms.
-- ``atan2``: x and y finite and non-zero, x != 1, exponents at most 60 apart (and for
-  x < 0 no more than 60 below): there atan2 is atan(|y/x|) and a quadrant fix, and atan
-  is its table-free form (:func:`~antsoccer.sim.fdlibm.atan`: the interval's constants
-  by selects).
+- ``atan2``: x and y finite and non-zero, x != 1, y's exponent at most 60 above x's
+  (and, for x < 0, at most 60 below): there atan2 is atan(|y/x|) and a quadrant fix, and
+  atan is its table-free form (:func:`~antsoccer.sim.fdlibm.atan`: the interval's
+  constants by selects).
 
 The arrays are float64[>= padded(n)]; an output must not be one of the inputs (the
-second pass reads the inputs again); nothing is allocated.  tests/test_fdlibm.py compares every
-element with the scalar functions, on random and edge-case arguments.
+second pass reads the inputs again); nothing is allocated.  tests/test_fdlibm_lanes.py
+compares every element with StrictMath's vectors and the scalar functions.
 """
 
 from __future__ import annotations
