@@ -18,34 +18,25 @@ BLOCKS = (1, 2, 5, 7, 8, 9, 10, 16, 22)  # team sizes' lane counts, both sides o
 
 
 @njit
-def _lanes_sincos(x, s, c, block):
-    """sincos_lanes over x in blocks of `block` (each copied to a padded buffer)."""
+def _lanes(y, x, s, c, a, block):
+    """s, c = sincos_lanes(x) and a = atan2_lanes(y, x) over blocks of `block` (each
+    copied to padded buffers)."""
+    by = np.zeros(32)
     bx = np.zeros(32)
     bs = np.zeros(32)
     bc = np.zeros(32)
-    for start in range(0, x.size, block):
-        m = min(block, x.size - start)
-        for i in range(m):
-            bx[i] = x[start + i]
-        fdlibm_lanes.sincos_lanes(bx, bs, bc, m)
-        for i in range(m):
-            s[start + i] = bs[i]
-            c[start + i] = bc[i]
-
-
-@njit
-def _lanes_atan2(y, x, out, block):
-    by = np.zeros(32)
-    bx = np.zeros(32)
-    bo = np.zeros(32)
+    ba = np.zeros(32)
     for start in range(0, x.size, block):
         m = min(block, x.size - start)
         for i in range(m):
             by[i] = y[start + i]
             bx[i] = x[start + i]
-        fdlibm_lanes.atan2_lanes(by, bx, bo, m)
+        fdlibm_lanes.sincos_lanes(bx, bs, bc, m)
+        fdlibm_lanes.atan2_lanes(by, bx, ba, m)
         for i in range(m):
-            out[start + i] = bo[i]
+            s[start + i] = bs[i]
+            c[start + i] = bc[i]
+            a[start + i] = ba[i]
 
 
 @njit
@@ -94,8 +85,8 @@ def test_sincos_lanes_is_strictmath_on_its_vectors(vectors):  # noqa: F811
         args, want = vectors[name]
         x = as_double(args)
         for block in (8, 10):
-            s, c = np.empty_like(x), np.empty_like(x)
-            _lanes_sincos(x, s, c, block)
+            s, c, a = np.empty_like(x), np.empty_like(x), np.empty_like(x)
+            _lanes(x, x, s, c, a, block)
             bad = mismatches((args,), s if name == "sin" else c, want)
             assert not bad, report(f"sincos_lanes ({name}, blocks of {block})", bad, want.size)
 
@@ -103,8 +94,8 @@ def test_sincos_lanes_is_strictmath_on_its_vectors(vectors):  # noqa: F811
 def test_atan2_lanes_is_strictmath_on_its_vectors(vectors):  # noqa: F811
     y_bits, x_bits, want = vectors["atan2"]
     for block in (8, 10):
-        out = np.empty(want.size)
-        _lanes_atan2(as_double(y_bits), as_double(x_bits), out, block)
+        out, s, c = np.empty(want.size), np.empty(want.size), np.empty(want.size)
+        _lanes(as_double(y_bits), as_double(x_bits), s, c, out, block)
         bad = mismatches((y_bits, x_bits), out, want)
         assert not bad, report(f"atan2_lanes (blocks of {block})", bad, want.size)
 
@@ -126,11 +117,11 @@ def test_lanes_match_the_scalar_functions_on_physics_arguments():
     a0 = np.empty_like(x)
     _scalar_atan2(y, x, a0)
     for block in BLOCKS:
-        s, c = np.empty_like(ang), np.empty_like(ang)
-        _lanes_sincos(ang, s, c, block)
+        s, c, a = np.empty_like(ang), np.empty_like(ang), np.empty_like(ang)
+        _lanes(ang, ang, s, c, a, block)
         assert same_bits(s, s0) and same_bits(c, c0), block
-        a = np.empty_like(x)
-        _lanes_atan2(y, x, a, block)
+        s, c, a = np.empty_like(x), np.empty_like(x), np.empty_like(x)
+        _lanes(y, x, s, c, a, block)
         assert same_bits(a, a0), block
     common_sc, _ = _common_counts(ang, ang)
     _, common_at = _common_counts(y, x)
@@ -148,6 +139,5 @@ def test_lanes_match_the_scalar_functions_on_any_doubles(pairs):
     _scalar_sincos(x, s0, c0)
     _scalar_atan2(y, x, a0)
     s, c, a = np.empty_like(x), np.empty_like(x), np.empty_like(x)
-    _lanes_sincos(x, s, c, x.size)
-    _lanes_atan2(y, x, a, x.size)
+    _lanes(y, x, s, c, a, x.size)
     assert same_bits(s, s0) and same_bits(c, c0) and same_bits(a, a0)

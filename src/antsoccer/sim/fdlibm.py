@@ -658,14 +658,19 @@ def atan(x):
     b = float(_ATAN_RED_B[i])
     ax = abs(x)
     t = (a * ax - b) / (a + b * ax)
-    # end of argument reduction
+    z = _atan_reduced(t, float(_ATAN_HI[i]), float(_ATAN_LO[i]))
+    return -z if hx < 0 else z
+
+
+@register_jitable
+def _atan_reduced(t, hi, lo):
+    """atan's result from the reduced argument t and its interval's atanhi, atanlo."""
     z = t * t
     w = z * z
     # the sum of aT[i] z**(i+1), split into odd and even polynomials
     s1 = z * (_AT0 + w * (_AT2 + w * (_AT4 + w * (_AT6 + w * (_AT8 + w * _AT10)))))
     s2 = w * (_AT1 + w * (_AT3 + w * (_AT5 + w * (_AT7 + w * _AT9))))
-    z = float(_ATAN_HI[i]) - ((t * (s1 + s2) - float(_ATAN_LO[i])) - t)
-    return -z if hx < 0 else z
+    return hi - ((t * (s1 + s2) - lo) - t)
 
 
 @register_jitable(error_model="numpy")  # y / x is only computed for x != 0

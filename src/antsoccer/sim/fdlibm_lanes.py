@@ -32,17 +32,6 @@ from __future__ import annotations
 from numba.extending import register_jitable
 
 from antsoccer.sim.fdlibm import (
-    _AT0,
-    _AT1,
-    _AT2,
-    _AT3,
-    _AT4,
-    _AT5,
-    _AT6,
-    _AT7,
-    _AT8,
-    _AT9,
-    _AT10,
     _ATAN_HI,
     _ATAN_LO,
     _C1,
@@ -62,6 +51,7 @@ from antsoccer.sim.fdlibm import (
     _S4,
     _S5,
     _S6,
+    _atan_reduced,
     _from_words,
     _high_word,
     _to_bits,
@@ -178,12 +168,7 @@ def atan2_lanes(y, x, out, n):
         rb = 1.0 if ia >= 0x40038000 else rb
         hi = _ATAN_HI4 if ia >= 0x40038000 else hi
         lo = _ATAN_LO4 if ia >= 0x40038000 else lo
-        t = (ra * a - rb) / (ra + rb * a)
-        z = t * t
-        w = z * z
-        s1 = z * (_AT0 + w * (_AT2 + w * (_AT4 + w * (_AT6 + w * (_AT8 + w * _AT10)))))
-        s2 = w * (_AT1 + w * (_AT3 + w * (_AT5 + w * (_AT7 + w * _AT9))))
-        z = hi - ((t * (s1 + s2) - lo) - t)
+        z = _atan_reduced((ra * a - rb) / (ra + rb * a), hi, lo)
         z = a if ia < 0x3E200000 else z  # atan(a) rounds to a
         z = _PI - (z - _PI_LO) if _to_bits(xi) < 0 else z
         out[i] = -z if _to_bits(yi) < 0 else z
