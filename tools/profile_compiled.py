@@ -1,0 +1,138 @@
+"""Which compiled function a part of a tick spends its time in (Linux ``perf``, sampling).
+
+``antsoccer bench --breakdown`` says how long the physics and each team's decision take;
+this says where inside them.  It records one game between built-in teams (as the
+breakdown does), writes a perf map (``/tmp/perf-PID.map``: address, size and name of
+every function numba compiled in this process, which is how perf names code that was
+compiled at run time), then replays one part over the recorded ticks again and again while
+``perf record -e cpu-clock`` samples this process, and prints the share of samples per
+function, names demangled to ``module.function``::
+
+    python tools/profile_compiled.py market schema --part west --seconds 10
+
+Parts: ``west`` / ``east`` (that team's decisions), ``physics``, ``game`` (the whole
+loop).  numba's cached code holds no function names, so the kernels are compiled afresh
+into a private cache (about a minute).  Functions that LLVM inlined into their callers
+count as their callers.  Needs ``perf`` (Debian package ``linux-perf``) and permission to
+sample one's own processes (``kernel.perf_event_paranoid`` <= 2, the usual default).
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import tempfile
+
+os.environ["NUMBA_CACHE_DIR"] = tempfile.mkdtemp(prefix="antsoccer-profile-")
+
+import argparse  # noqa: E402
+import gc  # noqa: E402
+import shutil  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from collections import Counter  # noqa: E402
+
+
+def compiled_functions() -> list[tuple[int, str]]:
+    """(address, symbol) of every function defined in the code numba compiled so far."""
+    from numba.core.dispatcher import Dispatcher
+
+    found = set()
+    for obj in gc.get_objects():
+        if not isinstance(obj, Dispatcher):
+            continue
+        for cres in obj.overloads.values():
+            lib = cres.library
+            module = getattr(lib, "_final_module", None)
+            if module is None:
+                continue
+            for fn in module.functions:
+                if fn.is_declaration:
+                    continue
+                addr = lib.get_pointer_to_function(fn.name)
+                if addr:
+                    found.add((addr, fn.name))
+    return sorted(found)
+
+
+def write_perf_map(functions: list[tuple[int, str]]) -> str:
+    """The perf map of this process (each function's size: up to the next one)."""
+    path = f"/tmp/perf-{os.getpid()}.map"
+    with open(path, "w") as fh:
+        for i, (addr, name) in enumerate(functions):
+            end = functions[i + 1][0] if i + 1 < len(functions) else addr + 4096
+            fh.write(f"{addr:x} {min(end - addr, 1 << 20):x} {name}\n")
+    return path
+
+
+def short_name(symbol: str) -> str:
+    """numba's mangled ``_ZN9antsoccer5teams6market6decideB4v284...`` ->
+    ``antsoccer.teams.market.decide``; other symbols unchanged."""
+    if not symbol.startswith("_ZN"):
+        return symbol
+    parts, i = [], 3
+    while i < len(symbol) and symbol[i].isdigit():
+        m = re.match(r"\d+", symbol[i:])
+        n = int(m.group())
+        i += len(m.group())
+        parts.append(symbol[i:i + n])
+        i += n
+        if i < len(symbol) and symbol[i] == "B":  # numba's ABI tag: the name ends here
+            break
+    return ".".join(parts) if parts else symbol
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("west")
+    ap.add_argument("east")
+    ap.add_argument("--part", choices=("west", "east", "physics", "game"), default="west")
+    ap.add_argument("--seconds", type=float, default=10.0, help="wall seconds sampled")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--top", type=int, default=20)
+    args = ap.parse_args(argv)
+    if shutil.which("perf") is None:
+        raise SystemExit("perf is not installed (Debian: apt install linux-perf)")
+
+    from antsoccer import breakdown
+
+    print("compiling (a private numba cache: about a minute) ...", file=sys.stderr)
+    tape = breakdown.record(args.west, args.east, args.seed)
+    part = {
+        "west": lambda: breakdown.run_decisions(tape, 0),
+        "east": lambda: breakdown.run_decisions(tape, 1),
+        "physics": lambda: breakdown.run_physics(tape),
+        "game": lambda: breakdown.run_game(tape),
+    }[args.part]
+    part()  # compiled before the map is written
+    write_perf_map(compiled_functions())
+    with tempfile.TemporaryDirectory() as tmp:
+        data = os.path.join(tmp, "perf.data")
+        rec = subprocess.Popen(["perf", "record", "-q", "-e", "cpu-clock", "-F", "4000",
+                                "-p", str(os.getpid()), "-o", data],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        time.sleep(0.5)  # perf attaches
+        start = time.perf_counter()
+        while time.perf_counter() - start < args.seconds:
+            part()
+        rec.send_signal(subprocess.signal.SIGINT)
+        _, err = rec.communicate()
+        if rec.returncode not in (0, -2):
+            raise SystemExit(f"perf record failed: {err.decode().strip()}")
+        report = subprocess.run(["perf", "report", "-i", data, "--sort", "sym", "--stdio",
+                                 "-q", "--percent-limit", "0.2"],
+                                capture_output=True, text=True, check=True).stdout
+    shares: Counter = Counter()
+    for line in report.splitlines():
+        m = re.match(r"\s*([\d.]+)%\s+\[.\]\s+(\S+)", line)
+        if m:
+            shares[short_name(m.group(2))] += float(m.group(1))
+    print(f"{args.west} v {args.east}, {args.part}: share of samples by function")
+    for name, pct in shares.most_common(args.top):
+        print(f"{pct:6.1f} %  {name}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
