@@ -9,8 +9,8 @@ for a team), with the least time those calls can take on this machine, measured 
 fresh process with the compiled functions: ``chain us`` at the latency of one call in a
 chain of dependent calls (as within one robot's decision, where each angle comes from
 the one before), ``apart us`` at its cost on independent arguments (the best case, as if
-every call could overlap the others).  A lane pass is counted as one call: it costs about
-one call's latency (``tools/lanes_latency.py``).
+every call could overlap the others).  A lane pass costs what one measured pass of its
+size costs (two to five calls' latency: ``tools/lanes_latency.py``).
 
     python tools/trig_census.py [--seconds 30] [--cases aik:schema,brian:schema]
 
@@ -38,10 +38,12 @@ SCALAR = ("sin", "cos", "sincos", "atan2", "atan", "acos")
 LANES = ("sincos_lanes", "atan2_lanes")
 
 _LATENCY = """
+import json
 import time
 import numpy as np
 from numba import njit
 from antsoccer.sim.fdlibm import atan2, sincos
+from antsoccer.sim.fdlibm_lanes import atan2_lanes, sincos_lanes
 from antsoccer.teams.aik import acos
 
 @njit  # (no cache: this source has no file)
@@ -62,11 +64,27 @@ def apart(xs, n):
             acc += atan2(s + 0.25, c) + acos(x * 0.3)
     return acc
 
+@njit
+def lanes(a, n, reps):
+    s = np.zeros(24)
+    c = np.zeros(24)
+    t = np.zeros(24)
+    acc = 0.0
+    for r in range(reps):
+        a[0] = acc * 1e-300 + 0.1 + r * 1e-9  # each pass waits for the one before
+        sincos_lanes(a, s, c, n)
+        atan2_lanes(s, c, t, n)
+        acc += t[0]
+    return acc
+
 xs = np.linspace(-0.9, 0.9, 64)
+angles = np.linspace(-3.0, 3.0, 24)
 chain(0.3, 10)
 apart(xs, 1)
+lanes(angles, 8, 10)
 n = 1_000_000
 dep = ind = 1e9
+per_pass = {v: 1e9 for v in (1, 2, 3)}  # by 8-double vectors per pass
 for _ in range(5):
     t = time.perf_counter()
     chain(0.3, n)
@@ -74,7 +92,12 @@ for _ in range(5):
     t = time.perf_counter()
     apart(xs, n // 64)
     ind = min(ind, time.perf_counter() - t)
-print(dep / (3 * n) * 1e9, ind / (3 * (n // 64) * 64) * 1e9)
+    for v in per_pass:
+        t = time.perf_counter()
+        lanes(angles, 8 * v, n // 4)
+        per_pass[v] = min(per_pass[v], (time.perf_counter() - t) / (2 * (n // 4)) * 1e9)
+print(json.dumps({"chain": dep / (3 * n) * 1e9, "apart": ind / (3 * (n // 64) * 64) * 1e9,
+                  "pass": per_pass}))
 """
 
 _FINAL = """
@@ -193,13 +216,19 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
 
     import hashlib
+    import json
+    import math
 
     import antsoccer.match  # noqa: F401  (every module loaded before the wrapping)
     import antsoccer.teams.dispatch  # noqa: F401
 
-    latency_ns, apart_ns = map(float, _fresh(_LATENCY).split())
+    lat = json.loads(_fresh(_LATENCY))
+    latency_ns, apart_ns = lat["chain"], lat["apart"]
+    pass_ns = {int(v): ns for v, ns in lat["pass"].items()}
     print(f"one compiled fdlibm call (sincos, atan2, acos) on this machine: {latency_ns:.1f} "
-          f"ns in a chain of dependent calls, {apart_ns:.1f} ns on independent arguments")
+          f"ns in a chain of dependent calls, {apart_ns:.1f} ns on independent arguments;")
+    print("one lane pass (sincos_lanes or atan2_lanes): " + ", ".join(
+        f"{ns:.0f} ns for {8 * v} arguments" for v, ns in pass_ns.items()))
     census = Census()
     census.install()
     header = (f"{'case':<22} {'part':<12} {'calls/tick':>10} {'lane passes':>11} "
@@ -219,9 +248,10 @@ def main(argv=None) -> int:
             passes = sum(cnt[f] for f in LANES)
             lane_args = sum(cnt[f + " args"] for f in LANES)
             # a lane pass costs about one call's latency (tools/lanes_latency.py)
-            calls = (scalar + passes) / ticks
-            chain_us = calls * latency_ns / 1e3
-            apart_us = calls * apart_ns / 1e3
+            vectors = min(3, max(1, math.ceil(lane_args / passes / 8))) if passes else 1
+            lanes_us = passes / ticks * pass_ns[vectors] / 1e3
+            chain_us = scalar / ticks * latency_ns / 1e3 + lanes_us
+            apart_us = scalar / ticks * apart_ns / 1e3 + lanes_us
             by = ", ".join(f"{f} {cnt[f] / ticks:.1f}" for f in SCALAR + LANES if cnt[f])
             print(f"{west + ' v ' + east:<22} {name:<12} {scalar / ticks:>10.1f} "
                   f"{passes / ticks:>11.1f} {lane_args / ticks:>9.1f} {chain_us:>8.2f} "
