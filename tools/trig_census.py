@@ -247,7 +247,7 @@ def main(argv=None) -> int:
             scalar = sum(cnt[f] for f in SCALAR)
             passes = sum(cnt[f] for f in LANES)
             lane_args = sum(cnt[f + " args"] for f in LANES)
-            # a lane pass costs about one call's latency (tools/lanes_latency.py)
+            # lane passes at the measured cost of a pass of their size (8-double vectors)
             vectors = min(3, max(1, math.ceil(lane_args / passes / 8))) if passes else 1
             lanes_us = passes / ticks * pass_ns[vectors] / 1e3
             chain_us = scalar / ticks * latency_ns / 1e3 + lanes_us

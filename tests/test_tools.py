@@ -1,0 +1,39 @@
+"""The measuring tools in tools/ (not part of the package): they count what they claim."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+TOOLS = Path(__file__).resolve().parents[1] / "tools"
+
+
+def test_trig_census_counts_every_call_of_a_known_game():
+    """GoToBall takes one atan2 per robot per tick (the ball's bearing); the physics turns
+    every robot in four lane passes of ten arguments.  The counted game is the compiled one."""
+    out = subprocess.run([sys.executable, str(TOOLS / "trig_census.py"), "--seconds", "1",
+                          "--cases", "gotoball:gotoball"], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stderr
+    rows = [line.split() for line in out.stdout.splitlines() if line.startswith("gotoball v")]
+    physics = [r for r in rows if r[3] == "physics"]
+    teams = [r for r in rows if r[3] == "gotoball"]
+    assert len(physics) == 1 and len(teams) == 2
+    assert physics[0][5:7] == ["4.0", "40.0"]  # lane passes and their arguments per tick
+    for r in teams:
+        assert r[4] == "5.0" and r[5] == "0.0"
+        assert " ".join(r[9:]) == "atan2 5.0"
+    assert "final state equals the compiled game's" in out.stdout
+
+
+def test_profile_compiled_demangles_numba_names():
+    sys.path.insert(0, str(TOOLS))
+    try:
+        from profile_compiled import short_name
+    finally:
+        sys.path.remove(str(TOOLS))
+    mangled = "_ZN9antsoccer5teams6market6decideB4v284B36c8tJTIeFIjxB2IKSgI4Crv_3dE238World"
+    assert short_name(mangled) == "antsoccer.teams.market.decide"
+    assert short_name("_ZN9antsoccer3sim6fdlibm6sincosB4v135Ed") == "antsoccer.sim.fdlibm.sincos"
+    assert short_name("_PyEval_EvalFrameDefault") == "_PyEval_EvalFrameDefault"
