@@ -74,3 +74,19 @@ def test_a_second_game_reuses_the_entry_without_retyping(monkeypatch):
     assert len(match.game_loop.entries) == n
     monkeypatch.undo()
     assert r1.west_goals >= 0
+
+
+def test_python_stepped_decisions_compile_each_team_alone():
+    """Loops stepped from Python (the recorder, LiveGame, World.decide) call each built-in
+    team's kernel compiled for its id (the game loops' variant), never the dispatcher
+    over every team with a run-time id."""
+    from antsoccer.teams.dispatch import BRIAN, SCHEMA, team_decision
+    from antsoccer.viewer.live import record_game
+
+    cfg = MatchConfig(rules=RulesConfig(length_s=2.0))
+    rec = record_game("brian", "schema", 1, cfg, with_table=False)
+    ids = {key[0] for key in team_decision.entries}
+    assert {BRIAN, SCHEMA} <= ids
+    assert all(isinstance(i, int) for i in ids)  # literal ids, not a numba type
+    played = Game("brian", "schema", 1, cfg).run(record=True).recording
+    np.testing.assert_array_equal(rec.robots, played.robots)

@@ -36,7 +36,7 @@ from antsoccer.sim.state import (
 )
 from antsoccer.specialise import SpecialisedCache
 from antsoccer.teams.base import Team, build_view
-from antsoccer.teams.dispatch import decide_both, decide_team
+from antsoccer.teams.dispatch import decide_both, team_decision
 from antsoccer.teams.registry import TeamSpec, get_team
 
 MAX_GOALS = 4096
@@ -213,6 +213,7 @@ class Game:
         self.opps = np.zeros((max(n, 1), 4))
         self.goals = np.zeros((MAX_GOALS, 2), np.int64)
         self.n_goals = 0
+        self._deciders = [None, None]  # see decide_side
 
     @property
     def compiled(self) -> bool:
@@ -221,6 +222,20 @@ class Game:
     def _team_id(self, side):
         spec = self.specs[side]
         return -1 if spec is None or self.objs[side] is not None else spec.team_id
+
+    def decide_side(self, side: int) -> None:
+        """Team `side` (0 West, 1 East) decides this tick, for loops stepped from Python: a
+        Python team by its ``decide``, a built-in one by its kernel compiled for its team
+        id (fetched once per game)."""
+        if self.objs[side] is not None:
+            self._python_decide(side)
+            return
+        f, i = self.mems[side]
+        args = (self._team_id(side), self.st, self.ph, side, f, i, self.aux, self.mates,
+                self.opps)
+        if self._deciders[side] is None:
+            self._deciders[side] = team_decision.entry(*args)
+        self._deciders[side](*args)
 
     def _python_decide(self, side: int) -> None:
         obj = self.objs[side]
@@ -265,12 +280,8 @@ class Game:
                 if record:
                     record_frame(st, ph, st.ints[I_TICK], rec_robots, rec_ball, rec_score,
                                  rec_aux, self.aux)
-                for side, (f, i) in enumerate(self.mems):
-                    if self.objs[side] is not None:
-                        self._python_decide(side)
-                    else:
-                        decide_team(self._team_id(side), st, ph, side, f, i, self.aux,
-                                    self.mates, self.opps)
+                for side in (0, 1):
+                    self.decide_side(side)
                 if record:
                     record_commands(st, ph, st.ints[I_TICK], rec_cmd)
                 physics_step(st, ph, self.spots)

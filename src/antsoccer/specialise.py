@@ -54,6 +54,11 @@ class SpecialisedCache:
         self._by_key: dict = {}
 
     def __call__(self, *args):
+        return self.entry(*args)(*args)
+
+    def entry(self, *args):
+        """The compiled entry point for these arguments' literal values and types (call it
+        with the same arguments: a loop calling one kernel many times fetches it once)."""
         fast = tuple(int(args[i]) if i in self.literal_positions else type_key(a)
                      for i, a in enumerate(args))
         entry = self._by_key.get(fast)
@@ -65,4 +70,4 @@ class SpecialisedCache:
                 entry = self.entries[key] = specialised(self.kernel, args,
                                                         self.literal_positions)
             entry = self._by_key[fast] = entry
-        return entry(*args)
+        return entry

@@ -21,7 +21,7 @@ import math
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
-from numba import njit
+from numba import literally, njit
 
 from antsoccer.errors import ConfigError, FileFormatError
 from antsoccer.sim.physics import can_kick, init_world, physics_step
@@ -39,6 +39,7 @@ from antsoccer.sim.state import (
 )
 from antsoccer.sim.teambots_log import TeamBotsLog, read_log
 from antsoccer.sim.vec import clip_rad
+from antsoccer.specialise import SpecialisedCache
 from antsoccer.teams.dispatch import decide_both
 from antsoccer.teams.registry import get_team
 
@@ -61,7 +62,7 @@ def _decisions_loop(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps,
         if not same and first < 0:
             first = t
         max_err = max(max_err, err)
-        decide_both(st, ph, wid, eid, wf, wi, ef, ei, aux, mates, opps)
+        decide_both(st, ph, literally(wid), literally(eid), wf, wi, ef, ei, aux, mates, opps)
         for k in range(n):
             ours[t, k, 0] = clip_rad(st.commands[k, C_HEADING])
             ours[t, k, 1] = st.commands[k, C_SPEED]
@@ -92,12 +93,17 @@ def _closed_loop(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps,
         max_err = max(max_err, err)
         if t == T - 1:
             break
-        decide_both(st, ph, wid, eid, wf, wi, ef, ei, aux, mates, opps)
+        decide_both(st, ph, literally(wid), literally(eid), wf, wi, ef, ei, aux, mates, opps)
         physics_step(st, ph, spots)
         for k in range(n):
             if st.kicked[k] != (1 if commands[t, k, 2] != 0.0 else 0):
                 kick_mismatch[0] += 1
     return first, max_err
+
+
+#: the loops compiled per pair of team ids, as the game loop is (antsoccer.specialise)
+_decisions = SpecialisedCache(_decisions_loop, (3, 4))
+_closed = SpecialisedCache(_closed_loop, (3, 4))
 
 
 @dataclass
@@ -176,7 +182,7 @@ def replay_decisions(log: TeamBotsLog | str, seed: int, west: str, east: str,
                                                                              east)
     T, n = log.n_ticks, ph.n_west + ph.n_east
     ours = np.zeros((T, n, 3))
-    first, max_err = _decisions_loop(st, ph, spots, specs[0].team_id, specs[1].team_id,
+    first, max_err = _decisions(st, ph, spots, specs[0].team_id, specs[1].team_id,
                                      wf, wi, ef, ei, aux, mates, opps, log.ball, log.robots,
                                      log.commands, log.score, ours)
     logged = log.commands
@@ -234,7 +240,7 @@ def replay_closed_loop(log: TeamBotsLog | str, seed: int, west: str, east: str) 
     specs, cfg, ph, spots, st, (wf, wi, ef, ei), (aux, mates, opps) = _world(log, seed, west,
                                                                              east)
     kick_mismatch = np.zeros(1, np.int64)
-    first, max_err = _closed_loop(st, ph, spots, specs[0].team_id, specs[1].team_id,
+    first, max_err = _closed(st, ph, spots, specs[0].team_id, specs[1].team_id,
                                   wf, wi, ef, ei, aux, mates, opps, log.ball, log.robots,
                                   log.commands, log.score, kick_mismatch)
     return ReplayReport(

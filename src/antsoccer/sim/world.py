@@ -139,7 +139,7 @@ class World:
         Returns float64[n_side, 3]: heading (rad, clipped to [0, 2pi)), speed, kick (0/1).
         The world itself is not changed.
         """
-        from antsoccer.teams.dispatch import decide_team
+        from antsoccer.teams.dispatch import team_decision
         from antsoccer.teams.registry import get_team
 
         spec = get_team(team) if isinstance(team, str) else team
@@ -150,7 +150,7 @@ class World:
         aux = np.zeros((max(self.n, 1), 2), np.int64)
         mates = np.zeros((max(self.n, 1), 4))
         opps = np.zeros((max(self.n, 1), 4))
-        decide_team(spec.team_id, st, self.ph, side, fmem, imem, aux, mates, opps)
+        team_decision(spec.team_id, st, self.ph, side, fmem, imem, aux, mates, opps)
         first, stop = (0, self.ph.n_west) if side == 0 else (self.ph.n_west, self.n)
         out = st.commands[first:stop].copy()
         out[:, 0] = [clip_rad(h) for h in out[:, 0]]

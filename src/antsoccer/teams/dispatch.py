@@ -9,6 +9,7 @@ for recordings (e.g. action or role), ``mates``/``opps`` float64[N, 4] scratch b
 
 from numba import njit
 
+from antsoccer.specialise import SpecialisedCache
 from antsoccer.teams import aik, basic, braitenberg, brian, gotoball, market, null, schema_demo
 
 EMPTY, NULL, GOTOBALL = 0, 1, 2
@@ -46,3 +47,12 @@ def decide_both(st, ph, wid, eid, wf, wi, ef, ei, aux, mates, opps):
             decide_team(wid, st, ph, side, wf, wi, aux, mates, opps)
         else:
             decide_team(eid, st, ph, side, ef, ei, aux, mates, opps)
+
+
+#: ``team_decision(tid, st, ph, side, fmem, imem, aux, mates, opps)``: :func:`decide_team`
+#: called from Python (tick-by-tick loops, the recorder, ``World.decide``), compiled for
+#: that team id as a constant, as the game loops call it: it holds (and compiles) that
+#: team's kernel only, the very one the game loops use, where a run-time id would compile
+#: every team's.  (Constant sides too were tried: 2-19 % faster for some pairs, 7-18 %
+#: slower for others, by LLVM's inlining of the larger loops; not kept.)
+team_decision = SpecialisedCache(decide_team, (0,))

@@ -36,7 +36,6 @@ from antsoccer.sim.state import (
     RX,
     RY,
 )
-from antsoccer.teams.dispatch import decide_team
 from antsoccer.teams.registry import get_team
 
 LEARNER = "braitenberg"
@@ -149,11 +148,8 @@ class LiveGame:
             "score": np.array([st.ints[I_WEST_SCORE], st.ints[I_EAST_SCORE]], np.int16),
             "aux": g.aux[: self.n].astype(np.int16),
         }
-        for side, (f, i) in enumerate(g.mems):
-            if g.objs[side] is not None:
-                g._python_decide(side)
-            else:
-                decide_team(g._team_id(side), st, ph, side, f, i, g.aux, g.mates, g.opps)
+        for side in (0, 1):
+            g.decide_side(side)
         frame["commands"] = st.commands[: self.n, [C_HEADING, C_SPEED]].astype(np.float32)
         physics_step(st, ph, g.spots)
         g.n_goals = note_goal(st, g.goals, g.n_goals)
@@ -195,11 +191,8 @@ def record_game(west: str, east: str, seed: int = 0, config: MatchConfig | None 
     while st.ints[I_TICK] < ph.n_ticks:
         t = int(st.ints[I_TICK])
         record_frame(st, ph, t, robots, ball, score, aux, g.aux)
-        for side, (f, i) in enumerate(g.mems):
-            if g.objs[side] is not None:
-                g._python_decide(side)
-            else:
-                decide_team(g._team_id(side), st, ph, side, f, i, g.aux, g.mates, g.opps)
+        for side in (0, 1):
+            g.decide_side(side)
         record_commands(st, ph, t, commands)
         physics_step(st, ph, g.spots)
         g.n_goals = note_goal(st, g.goals, g.n_goals)
