@@ -183,8 +183,8 @@ def replay_decisions(log: TeamBotsLog | str, seed: int, west: str, east: str,
     T, n = log.n_ticks, ph.n_west + ph.n_east
     ours = np.zeros((T, n, 3))
     first, max_err = _decisions(st, ph, spots, specs[0].team_id, specs[1].team_id,
-                                     wf, wi, ef, ei, aux, mates, opps, log.ball, log.robots,
-                                     log.commands, log.score, ours)
+                                wf, wi, ef, ei, aux, mates, opps, log.ball, log.robots,
+                                log.commands, log.score, ours)
     logged = log.commands
     bad = {
         "heading": _heading_error(ours[:, :, 0], logged[:, :, 0]) > HEADING_TOL,
@@ -241,8 +241,8 @@ def replay_closed_loop(log: TeamBotsLog | str, seed: int, west: str, east: str) 
                                                                              east)
     kick_mismatch = np.zeros(1, np.int64)
     first, max_err = _closed(st, ph, spots, specs[0].team_id, specs[1].team_id,
-                                  wf, wi, ef, ei, aux, mates, opps, log.ball, log.robots,
-                                  log.commands, log.score, kick_mismatch)
+                             wf, wi, ef, ei, aux, mates, opps, log.ball, log.robots,
+                             log.commands, log.score, kick_mismatch)
     return ReplayReport(
         log=log.path,
         seed=int(seed),
