@@ -23,11 +23,13 @@ import os
 import re
 import tempfile
 
-os.environ["NUMBA_CACHE_DIR"] = tempfile.mkdtemp(prefix="antsoccer-profile-")
+CACHE = tempfile.mkdtemp(prefix="antsoccer-profile-")  # removed when main ends
+os.environ["NUMBA_CACHE_DIR"] = CACHE
 
 import argparse  # noqa: E402
 import gc  # noqa: E402
 import shutil  # noqa: E402
+import signal  # noqa: E402
 import subprocess  # noqa: E402
 import sys  # noqa: E402
 import time  # noqa: E402
@@ -94,7 +96,13 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     if shutil.which("perf") is None:
         raise SystemExit("perf is not installed (Debian: apt install linux-perf)")
+    try:
+        return _profile(args)
+    finally:
+        shutil.rmtree(CACHE, ignore_errors=True)
 
+
+def _profile(args) -> int:
     from antsoccer import breakdown
 
     print("compiling (a private numba cache: about a minute) ...", file=sys.stderr)
@@ -106,7 +114,7 @@ def main(argv=None) -> int:
         "game": lambda: breakdown.run_game(tape),
     }[args.part]
     part()  # compiled before the map is written
-    write_perf_map(compiled_functions())
+    perf_map = write_perf_map(compiled_functions())
     with tempfile.TemporaryDirectory() as tmp:
         data = os.path.join(tmp, "perf.data")
         rec = subprocess.Popen(["perf", "record", "-q", "-e", "cpu-clock", "-F", "4000",
@@ -116,13 +124,14 @@ def main(argv=None) -> int:
         start = time.perf_counter()
         while time.perf_counter() - start < args.seconds:
             part()
-        rec.send_signal(subprocess.signal.SIGINT)
+        rec.send_signal(signal.SIGINT)
         _, err = rec.communicate()
         if rec.returncode not in (0, -2):
             raise SystemExit(f"perf record failed: {err.decode().strip()}")
         report = subprocess.run(["perf", "report", "-i", data, "--sort", "sym", "--stdio",
                                  "-q", "--percent-limit", "0.2"],
                                 capture_output=True, text=True, check=True).stdout
+    os.remove(perf_map)
     shares: Counter = Counter()
     for line in report.splitlines():
         m = re.match(r"\s*([\d.]+)%\s+\[.\]\s+(\S+)", line)
