@@ -167,8 +167,8 @@ def steer_sc(st, ph, k, pairs, n_pairs):
     """:func:`steer`, bit for bit, computing only the angles that are read (``x if r > 0
     else old`` keeps TeamBots' zero-length rule), sensing teammates only where Avoid reads
     them (opponents never), and reusing sines and cosines where Clay's rebuilt angles come
-    out the same (see :mod:`antsoccer.behaviors.clay`), with the teammate offsets' angles
-    of :func:`~antsoccer.sim.sensing.team_surfaces` (n_pairs = 0: none)."""
+    out the same (see :mod:`antsoccer.behaviors.clay`), with the teammates' surface
+    vectors of :func:`~antsoccer.sim.sensing.team_surfaces` (n_pairs = 0: sensed here)."""
     bx, by = ego_ball_xy(st, k)
     ogx, ogy = ego_our_goal_xy(st, ph, k)
     tgx, tgy = ego_their_goal_xy(st, ph, k)
