@@ -93,6 +93,9 @@ def main(argv=None) -> int:
     ap.add_argument("--seconds", type=float, default=10.0, help="wall seconds sampled")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--top", type=int, default=20)
+    ap.add_argument("--annotate", metavar="NAME",
+                    help="also print the hottest instructions of the function of this "
+                         "name (e.g. antsoccer.teams.market.decide), disassembled")
     args = ap.parse_args(argv)
     if shutil.which("perf") is None:
         raise SystemExit("perf is not installed (Debian: apt install linux-perf)")
@@ -114,7 +117,8 @@ def _profile(args) -> int:
         "game": lambda: breakdown.run_game(tape),
     }[args.part]
     part()  # compiled before the map is written
-    perf_map = write_perf_map(compiled_functions())
+    functions = compiled_functions()
+    perf_map = write_perf_map(functions)
     with tempfile.TemporaryDirectory() as tmp:
         data = os.path.join(tmp, "perf.data")
         rec = subprocess.Popen(["perf", "record", "-q", "-e", "cpu-clock", "-F", "4000",
@@ -131,6 +135,10 @@ def _profile(args) -> int:
         report = subprocess.run(["perf", "report", "-i", data, "--sort", "sym", "--stdio",
                                  "-q", "--percent-limit", "0.2"],
                                 capture_output=True, text=True, check=True).stdout
+        ips = None
+        if args.annotate:
+            ips = subprocess.run(["perf", "script", "-i", data, "-F", "ip"],
+                                 capture_output=True, text=True, check=True).stdout.split()
     os.remove(perf_map)
     shares: Counter = Counter()
     for line in report.splitlines():
@@ -140,7 +148,47 @@ def _profile(args) -> int:
     print(f"{args.west} v {args.east}, {args.part}: share of samples by function")
     for name, pct in shares.most_common(args.top):
         print(f"{pct:6.1f} %  {name}")
+    if ips is not None:
+        annotate(functions, [int(ip, 16) for ip in ips], args.annotate)
     return 0
+
+
+def annotate(functions: list[tuple[int, str]], ips: list[int], name: str,
+             lines: int = 40) -> None:
+    """Print the `lines` hottest instructions of the function called `name` (by
+    :func:`short_name`), from its machine code in this process, with their share of the
+    function's samples and the names of the functions its calls go to."""
+    import ctypes
+
+    spans = [(a, functions[i + 1][0] if i + 1 < len(functions) else a + 4096, s)
+             for i, (a, s) in enumerate(functions)]
+    mine = [(a, b) for a, b, s in spans if short_name(s) == name]
+    if not mine:
+        raise SystemExit(f"no compiled function is called {name}")
+    start, end = max(mine, key=lambda ab: sum(ab[0] <= ip < ab[1] for ip in ips))
+    hits = Counter(ip for ip in ips if start <= ip < end)
+    with tempfile.NamedTemporaryFile(suffix=".bin") as fh:
+        fh.write(ctypes.string_at(start, end - start))
+        fh.flush()
+        asm = subprocess.run(["objdump", "-D", "-b", "binary", "-m", "i386:x86-64",
+                              f"--adjust-vma={start:#x}", "--no-show-raw-insn", fh.name],
+                             capture_output=True, text=True, check=True).stdout
+    names = {a: short_name(s) for a, s in functions}
+    total = max(1, sum(hits.values()))
+    rows = []
+    for line in asm.splitlines():
+        m = re.match(r"\s*([0-9a-f]+):\s+(.*)", line)
+        if not m:
+            continue
+        addr, text = int(m.group(1), 16), m.group(2)
+        call = re.search(r"call\s+0x([0-9a-f]+)", text)
+        if call and int(call.group(1), 16) in names:
+            text += f"   <{names[int(call.group(1), 16)]}>"
+        rows.append((addr, text))
+    print(f"\n{name}: {total} samples, {len(rows)} instructions; the hottest "
+          f"(offset, share of the function's samples, instruction):")
+    for addr, text in sorted(rows, key=lambda r: -hits[r[0]])[:lines]:
+        print(f"  +{addr - start:05x} {100 * hits[addr] / total:5.1f} %  {text}")
 
 
 if __name__ == "__main__":

@@ -192,7 +192,7 @@ def kick(st, ph, k):
     return True
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def control_phase(st, ph):
     """Clip the commands and run the kicks, in scene order."""
     c = st.commands
@@ -219,7 +219,7 @@ def _in_corner(ph, x, y, limit):
     return False
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def ball_step(st, ph):
     """Move the ball one tick: bounce, reflect, decelerate, score, re-centre."""
     b = st.ball
@@ -340,7 +340,7 @@ LANES = 24
 _compile_as_stack_array(_lane_scratch, types.float64, ir.DoubleType(), LANES)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def turn_all(st, ph, stx, sty):
     """Turn every robot to its new heading and fill stx[k], sty[k] (m) with the step it
     will try: the first part of each robot's move, which reads nothing but its own state,
@@ -403,7 +403,7 @@ def turn_all(st, ph, stx, sty):
         sty[k] = sm * vs
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def robot_step(st, ph, k, stx, sty):
     """Move robot k, already turned by :func:`turn_all`, by its step (stx, sty) (m):
     walls, corners, collisions with the robots before it in scene order, the push."""
@@ -467,7 +467,7 @@ def robot_step(st, ph, k, stx, sty):
         r[k, RY] = ty
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def physics_step(st, ph, spots):
     """Everything after the controllers: kicks, the ball, then every robot in scene order."""
     control_phase(st, ph)

@@ -38,7 +38,7 @@ def decide_team(tid, st, ph, side, fmem, imem, aux, mates, opps):
         market.decide(st, ph, side, fmem, imem, aux, mates, opps)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def decide_both(st, ph, wid, eid, wf, wi, ef, ei, aux, mates, opps):
     """Both teams' decisions, West first.  The side is a run-time integer: literal sides
     (``decide_team(wid, st, ph, 0, ...)``) make numba compile every kernel once per literal."""

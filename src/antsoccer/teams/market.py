@@ -386,7 +386,7 @@ def _robots(fmem, kl, n, n_o, x, y, mate_gain, opp_gain):
 # -- the view ------------------------------------------------------------------------------
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def observe(st, ph, k, kl, n, s, fmem, mates, opps):
     """Fill the scratch views (team by local index, opponents in scene order) from robot
     k's sensors, in the team's own frame, rounded.  Returns (n_seen_mates, n_opps, bx, by)."""
@@ -409,7 +409,7 @@ def observe(st, ph, k, kl, n, s, fmem, mates, opps):
     return n_m, n_o, bx, by
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _track(fmem, imem, kl, n, bx, by, dt):
     """Update robot kl's estimates: ball velocity and the teammates' directions of motion."""
     o = F_OBS + kl * OBS
@@ -529,7 +529,7 @@ def fixed_roles(imem, kl, n):
             imem[b + B_POINT + j] = (j - 2) % 2
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def auction(fmem, imem, kl, n, n_o, bx, by, L, W, v_max, omega_max, dt):
     """Robot kl's allocation of every role from its view; updates its beliefs."""
     b = I_OBS + kl * OBSI
@@ -628,7 +628,7 @@ def auction(fmem, imem, kl, n, n_o, bx, by, L, W, v_max, omega_max, dt):
     imem[b + B_DEF] = dfd
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _remember(fmem, imem, kl, n, n_o, bx, by):
     """Keep robot kl's auction inputs (its view and its beliefs before the auction)."""
     b = I_OBS + kl * OBSI
@@ -644,7 +644,7 @@ def _remember(fmem, imem, kl, n, n_o, bx, by):
         fmem[F_MEMO + 2 + 2 * NMAX + i] = fmem[F_OX + i]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _reuse(fmem, imem, kl, n, n_o, bx, by):
     """An implementation shortcut, not a message: when robot kl's auction inputs (view,
     estimates and beliefs) are bit-identical to those of the robot that last ran the
@@ -857,7 +857,7 @@ def _command(st, k, s, fx, fy, cur):
         st.commands[k, C_SPEED] = min(1.0, m)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     n = stop - first
@@ -894,7 +894,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
                L, W, GW)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def behave(st, ph, k, kl, n, n_o, s, role, point, bx, by, fmem, imem, L, W, GW):
     x = fmem[F_TX + 2 * kl]
     y = fmem[F_TX + 2 * kl + 1]
