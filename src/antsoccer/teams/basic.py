@@ -35,7 +35,7 @@ from antsoccer.sim.vec import PI, setr, setr_xy, sett, sett_t, vadd, vec, vlen, 
 R = 0.06  # robot radius (abstract_robot.RADIUS)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _decide_one(st, ph, k, mates, opps):
     b = ego_ball(st, k)
     og = ego_our_goal(st, ph, k)
@@ -92,7 +92,7 @@ def _behind_ball_t(bx, by, tgx, tgy, m):
     return x, y, (atan2(y, x) if vlen(x, y) > 0.0 else qt)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def heading_of(st, ph, k, mates):
     """:func:`_decide_one`, bit for bit, computing only the angles that are read and
     sensing teammates only for the robots they can repel (the repulsion, when it acts,

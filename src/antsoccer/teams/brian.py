@@ -117,7 +117,7 @@ def toward_t(px, py, bx, by):
     return atan2(y, x) if vlen(x, y) > 0.0 else atan2(by, bx)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def heading_and_kick(st, ph, k, mates, opps):
     """(heading, kick flag) of robot k.
 

@@ -81,7 +81,7 @@ def behind_ball(b, tg):
     return same and abs(b[0]) >= R / 2
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def steer(st, ph, k, mates, opps):
     """The steering vector of robot k (before the final cap), for time > 0."""
     b = ego_ball(st, k)
@@ -101,7 +101,7 @@ def steer(st, ph, k, mates, opps):
     return weighted_sum2(0.8, av, 1.0, linear_attraction(ss, 0.0, 0.0))
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def avoid_mates_sc(st, ph, k, sphere, safety, pairs, n_pairs):
     """:func:`~antsoccer.behaviors.clay.avoid` of the teammates' surface vectors, bit for
     bit, in one pass over the teammates (angles only for those inside ``sphere``), each
@@ -162,7 +162,7 @@ def avoid_mates_sc(st, ph, k, sphere, safety, pairs, n_pairs):
     return vec(ax, ay), math.nan, 0.0, 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def steer_sc(st, ph, k, pairs, n_pairs):
     """:func:`steer`, bit for bit, computing only the angles that are read (``x if r > 0
     else old`` keeps TeamBots' zero-length rule), sensing teammates only where Avoid reads
