@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
 from pathlib import Path
+
+import pytest
 
 TOOLS = Path(__file__).resolve().parents[1] / "tools"
 
@@ -37,3 +40,31 @@ def test_profile_compiled_demangles_numba_names():
     assert short_name(mangled) == "antsoccer.teams.market.decide"
     assert short_name("_ZN9antsoccer3sim6fdlibm6sincosB4v135Ed") == "antsoccer.sim.fdlibm.sincos"
     assert short_name("_PyEval_EvalFrameDefault") == "_PyEval_EvalFrameDefault"
+
+
+ANNOTATE = """
+import sys
+sys.path.insert(0, sys.argv[1])
+from numba import njit
+from profile_compiled import annotate, compiled_functions, short_name
+
+@njit
+def probe_sum(a, b):
+    return a * b + 1.0
+
+probe_sum(2.0, 3.0)
+fns = compiled_functions()
+addr = [a for a, s in fns if short_name(s) == '__main__.probe_sum'][0]
+annotate(fns, [addr] * 3 + [addr + 10 ** 9], '__main__.probe_sum', lines=2)
+"""
+
+
+@pytest.mark.skipif(shutil.which("objdump") is None, reason="objdump (binutils) is not installed")
+def test_profile_compiled_annotates_the_hottest_instruction():
+    """Samples at a compiled function's first instruction are all that function's (one
+    outside it is not counted), disassembled from the live process."""
+    out = subprocess.run([sys.executable, "-c", ANNOTATE, str(TOOLS)], capture_output=True,
+                         text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert "__main__.probe_sum: 3 samples" in out.stdout
+    assert "+00000 100.0 %" in out.stdout

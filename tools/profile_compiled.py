@@ -13,27 +13,26 @@ function, names demangled to ``module.function``::
 Parts: ``west`` / ``east`` (that team's decisions), ``physics``, ``game`` (the whole
 loop).  numba's cached code holds no function names, so the kernels are compiled afresh
 into a private cache (about a minute).  Functions that LLVM inlined into their callers
-count as their callers.  Needs ``perf`` (Debian package ``linux-perf``) and permission to
-sample one's own processes (``kernel.perf_event_paranoid`` <= 2, the usual default).
+count as their callers.  ``--annotate module.function`` also disassembles that function
+from this process's memory (``objdump``) and prints its hottest instructions with the few
+before each: where a kernel spends its own time (e.g. stores of a call's arguments).
+Needs ``perf`` (Debian package ``linux-perf``) and permission to sample one's own
+processes (``kernel.perf_event_paranoid`` <= 2, the usual default).
 """
 
 from __future__ import annotations
 
+import argparse
+import gc
 import os
 import re
+import shutil
+import signal
+import subprocess
+import sys
 import tempfile
-
-CACHE = tempfile.mkdtemp(prefix="antsoccer-profile-")  # removed when main ends
-os.environ["NUMBA_CACHE_DIR"] = CACHE
-
-import argparse  # noqa: E402
-import gc  # noqa: E402
-import shutil  # noqa: E402
-import signal  # noqa: E402
-import subprocess  # noqa: E402
-import sys  # noqa: E402
-import time  # noqa: E402
-from collections import Counter  # noqa: E402
+import time
+from collections import Counter
 
 
 def compiled_functions() -> list[tuple[int, str]]:
@@ -99,10 +98,14 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     if shutil.which("perf") is None:
         raise SystemExit("perf is not installed (Debian: apt install linux-perf)")
+    if "numba" in sys.modules:
+        raise SystemExit("run profile_compiled.py as a script: numba must not be imported yet")
+    cache = tempfile.mkdtemp(prefix="antsoccer-profile-")
+    os.environ["NUMBA_CACHE_DIR"] = cache  # read by numba when antsoccer imports it
     try:
         return _profile(args)
     finally:
-        shutil.rmtree(CACHE, ignore_errors=True)
+        shutil.rmtree(cache, ignore_errors=True)
 
 
 def _profile(args) -> int:
@@ -185,10 +188,19 @@ def annotate(functions: list[tuple[int, str]], ips: list[int], name: str,
         if call and int(call.group(1), 16) in names:
             text += f"   <{names[int(call.group(1), 16)]}>"
         rows.append((addr, text))
-    print(f"\n{name}: {total} samples, {len(rows)} instructions; the hottest "
-          f"(offset, share of the function's samples, instruction):")
-    for addr, text in sorted(rows, key=lambda r: -hits[r[0]])[:lines]:
+    # the hottest instructions in address order, each after the few before it (a sample
+    # often lands just after the instruction that stalled)
+    hot = sorted(range(len(rows)), key=lambda i: -hits[rows[i][0]])[:lines]
+    shown = sorted({j for i in hot for j in range(max(0, i - 3), i + 1)})
+    print(f"\n{name}: {total} samples, {len(rows)} instructions; the {lines} hottest, with "
+          f"the three before each (offset, share of the function's samples, instruction):")
+    last = None
+    for i in shown:
+        if last is not None and i != last + 1:
+            print("  ...")
+        addr, text = rows[i]
         print(f"  +{addr - start:05x} {100 * hits[addr] / total:5.1f} %  {text}")
+        last = i
 
 
 if __name__ == "__main__":
