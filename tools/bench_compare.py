@@ -10,7 +10,9 @@ a fresh process per tree::
 
 prints, per case, the best simulated seconds per wall second of each tree and their ratio
 (new / old; the pure-Python reference world is measured in each run too, as a check that
-the machine stayed alike).
+the machine stayed alike).  ``--breakdown`` compares the parts of a tick instead
+(``antsoccer bench --breakdown``'s microseconds of the physics and of each side's
+decision, the least of each tree's runs), and ``--cases market:schema,...`` picks cases.
 """
 
 from __future__ import annotations
@@ -34,10 +36,25 @@ for w, e in available_cases():
 print(json.dumps(out))
 """
 
+BREAKDOWN_CHILD = """
+import json, sys
+from antsoccer.breakdown import measure_breakdown
+out = {}
+for case in sys.argv[1].split(","):
+    w, e = case.split(":")
+    r = measure_breakdown(w, e, repeats=3)
+    if r["mismatches"]:
+        raise SystemExit(f"{case}: {r['mismatches']} decisions differ from the game's")
+    out[f"{w} vs {e}"] = {"game": r["game_us_per_tick"], "physics": r["physics_us_per_tick"],
+                          w + " (W)": r["west_us_per_team_tick"],
+                          e + " (E)": r["east_us_per_team_tick"]}
+print(json.dumps(out))
+"""
 
-def run_tree(src: Path, seconds: float) -> dict:
+
+def run_tree(src: Path, *args: str, child: str = CHILD):
     env = dict(os.environ, PYTHONPATH=str(src))
-    done = subprocess.run([sys.executable, "-c", CHILD, str(seconds)], env=env, check=True,
+    done = subprocess.run([sys.executable, "-c", child, *args], env=env, check=True,
                           capture_output=True, text=True)
     return json.loads(done.stdout.strip().splitlines()[-1])
 
@@ -47,15 +64,33 @@ def main(argv=None) -> int:
     ap.add_argument("old_src", type=Path, help="the other tree's src/ folder")
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--seconds", type=float, default=3.0, help="wall seconds per case")
+    ap.add_argument("--breakdown", action="store_true",
+                    help="compare the physics' and each team's microseconds per tick")
+    ap.add_argument("--cases", default="gotoball:gotoball,market:schema,braitenberg:brian",
+                    help="WEST:EAST,... for --breakdown")
     args = ap.parse_args(argv)
     if not (args.old_src / "antsoccer" / "__init__.py").is_file():
         ap.error(f"{args.old_src} holds no antsoccer package")
-    best: dict[str, dict[str, float]] = {"old": {}, "new": {}}
+    trees = [("old", args.old_src), ("new", HERE)]
+    best: dict[str, dict] = {"old": {}, "new": {}}
     for r in range(args.rounds):
-        for name, src in (("old", args.old_src), ("new", HERE)):
+        for name, src in trees if r % 2 == 0 else trees[::-1]:  # each goes first in turn
             print(f"  round {r + 1}/{args.rounds}: {name} ...", file=sys.stderr)
-            for case, v in run_tree(src, args.seconds).items():
-                best[name][case] = max(best[name].get(case, 0.0), v)
+            if args.breakdown:
+                for case, parts in run_tree(src, args.cases, child=BREAKDOWN_CHILD).items():
+                    mine = best[name].setdefault(case, {})
+                    for part, us in parts.items():
+                        mine[part] = min(mine.get(part, float("inf")), us)
+            else:
+                for case, v in run_tree(src, str(args.seconds)).items():
+                    best[name][case] = max(best[name].get(case, 0.0), v)
+    if args.breakdown:
+        print(f"{'case':24s} {'part (us per tick)':22s} {'old':>7s} {'new':>7s} {'new/old':>8s}")
+        for case, parts in best["old"].items():
+            for part, old in parts.items():
+                new = best["new"][case][part]
+                print(f"{case:24s} {part:22s} {old:7.2f} {new:7.2f} {new / old:8.2f}")
+        return 0
     print(f"{'case':28s} {'old':>10s} {'new':>10s} {'new/old':>8s}")
     for case, old in best["old"].items():
         new = best["new"].get(case, float("nan"))

@@ -5,6 +5,12 @@ it reads its view through :mod:`antsoccer.sim.sensing` and writes the commands o
 side's robots into ``st.commands``.  ``fmem``/``imem`` are the team's own memory
 (float64[:] / int64[:], layout owned by the team), ``aux`` int64[N, 2] per-robot labels
 for recordings (e.g. action or role), ``mates``/``opps`` float64[N, 4] scratch buffers.
+
+Every kernel is ``inline="always"`` (inlined by numba into :func:`decide_team`, which is
+compiled per team id), as are the big per-robot steps of most teams and the parts of the
+physics step: numba passes a tuple of arrays as all their fields, so each call with the
+``WorldState`` and ``Physics`` tuples stored 70-110 words of arguments (inlined, the
+physics step runs 1.7x faster and MarketTeam's decision 3x: README, "Speed").
 """
 
 from numba import njit
