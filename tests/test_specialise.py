@@ -90,3 +90,36 @@ def test_python_stepped_decisions_compile_each_team_alone():
     assert all(isinstance(i, int) for i in ids)  # literal ids, not a numba type
     played = Game("brian", "schema", 1, cfg).run(record=True).recording
     np.testing.assert_array_equal(rec.robots, played.robots)
+
+
+ONE_TEAM = """
+import numpy as np
+from antsoccer.config import MatchConfig, RulesConfig
+from antsoccer.match import Game
+from antsoccer.teams import aik, basic, braitenberg, brian, gotoball, market, null, schema_demo
+
+played = Game("gotoball", "gotoball", 3, MatchConfig(rules=RulesConfig(length_s=1.0))).run()
+print("compiled:", sorted(m.__name__ for m in (aik, basic, braitenberg, brian, gotoball,
+                                               market, null, schema_demo)
+                          if m.decide.signatures))
+from antsoccer.teams.dispatch import _INLINED, GOTOBALL
+print("standalone:", len(_INLINED[GOTOBALL].signatures))  # 0: compiled into the loop only
+print("aik helpers:", len(aik.decide_one.signatures) + len(aik.team_centres.signatures))
+"""
+
+
+def test_a_team_ids_loop_types_that_teams_kernel_alone_inlined(tmp_path):
+    """A game loop of GoToBall v GoToBall, compiled from nothing, holds GoToBall's kernel
+    inlined (its dispatcher never compiles) and types no other team's code (numba's branch
+    pruning cannot drop ``tid == CONST`` branches: each loop would type all nine teams)."""
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path))
+    out = subprocess.run([sys.executable, "-c", ONE_TEAM], env=env, capture_output=True,
+                         text=True, timeout=900)
+    assert out.returncode == 0, out.stderr
+    assert "compiled: []" in out.stdout
+    assert "aik helpers: 0" in out.stdout
+    assert "standalone: 0" in out.stdout

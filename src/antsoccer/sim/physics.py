@@ -467,7 +467,7 @@ def robot_step(st, ph, k, stx, sty):
         r[k, RY] = ty
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def physics_step(st, ph, spots):
     """Everything after the controllers: kicks, the ball, then every robot in scene order."""
     control_phase(st, ph)

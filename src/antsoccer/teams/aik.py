@@ -590,7 +590,7 @@ def decide_one(st, ph, k, west, mates, opps, fmem, imem, shared):
     return kick_position(b, fg)[3], 1.0, True  # the kick flag is ignored: always kick
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     west = side == 0

@@ -122,7 +122,7 @@ def heading_of(st, ph, k, mates):
     return atan2(by, bx)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     for k in range(first, stop):

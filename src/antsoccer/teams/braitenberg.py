@@ -139,7 +139,7 @@ def _new_game(fmem, imem):
         fmem[F_DIAG + i] = 0.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     n = stop - first

@@ -200,7 +200,7 @@ def heading_and_kick(st, ph, k, mates, opps):
     return toward_t(px, py, ballx, bally), False
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     for k in range(first, stop):

@@ -6,14 +6,16 @@ side's robots into ``st.commands``.  ``fmem``/``imem`` are the team's own memory
 (float64[:] / int64[:], layout owned by the team), ``aux`` int64[N, 2] per-robot labels
 for recordings (e.g. action or role), ``mates``/``opps`` float64[N, 4] scratch buffers.
 
-Every kernel is ``inline="always"`` (inlined by numba into :func:`decide_team`, which is
-compiled per team id), as are the big per-robot steps of most teams and the parts of the
-physics step: numba passes a tuple of arrays as all their fields, so each call with the
-``WorldState`` and ``Physics`` tuples stored 70-110 words of arguments (inlined, the
-physics step runs 1.7x faster and MarketTeam's decision 3x: README, "Speed").
+Where the team id is a compile-time constant, its kernel is inlined into
+:func:`decide_team`, as are the big per-robot steps of most teams into their kernels and
+the parts of the physics step into :func:`~antsoccer.sim.physics.physics_step`: numba
+passes a tuple of arrays as all its fields, so each call with the ``WorldState`` and
+``Physics`` tuples stored 70-110 words of arguments (inlined, the physics step runs 1.7x
+faster and MarketTeam's decision 3x: README, "Speed").
 """
 
-from numba import njit
+from numba import njit, types
+from numba.extending import overload
 
 from antsoccer.specialise import SpecialisedCache
 from antsoccer.teams import aik, basic, braitenberg, brian, gotoball, market, null, schema_demo
@@ -23,25 +25,58 @@ BASIC, SCHEMA, BRIAN, AIK = 3, 4, 5, 6
 MARKET = 7
 BRAITENBERG = 8
 
+#: each team id's kernel, inlined where the id is a compile-time constant (the same Python
+#: function compiled into the caller: the kernels themselves stay ordinary functions, so
+#: a loop over run-time ids calls them, as before, instead of compiling nine bodies in)
+_INLINED = {tid: njit(inline="always")(kernel.py_func) for tid, kernel in (
+    (NULL, null.decide), (GOTOBALL, gotoball.decide), (BASIC, basic.decide),
+    (SCHEMA, schema_demo.decide), (BRIAN, brian.decide), (AIK, aik.decide),
+    (MARKET, market.decide), (BRAITENBERG, braitenberg.decide))}
+
+
+def _decide_one_team(tid, st, ph, side, fmem, imem, aux, mates, opps):
+    """Compiled only (see its overload)."""
+    raise NotImplementedError
+
+
+@overload(_decide_one_team, prefer_literal=True)
+def _decide_one_team_impl(tid, st, ph, side, fmem, imem, aux, mates, opps):
+    """A constant id compiles that team's kernel alone, inlined (numba's branch pruning
+    does not fold ``tid == CONST`` on a literal integer, so an if-chain on a constant id
+    would still type every team's body); a run-time id calls the right kernel."""
+    if isinstance(tid, types.IntegerLiteral):
+        kernel = _INLINED.get(tid.literal_value)
+        if kernel is None:  # EMPTY (no robots) or an id of no built-in team
+            return lambda tid, st, ph, side, fmem, imem, aux, mates, opps: None
+
+        def one(tid, st, ph, side, fmem, imem, aux, mates, opps):
+            kernel(st, ph, side, fmem, imem, aux, mates, opps)
+        return one
+
+    def any_team(tid, st, ph, side, fmem, imem, aux, mates, opps):
+        if tid == GOTOBALL:
+            gotoball.decide(st, ph, side, fmem, imem, aux, mates, opps)
+        elif tid == NULL:
+            null.decide(st, ph, side, fmem, imem, aux, mates, opps)
+        elif tid == BASIC:
+            basic.decide(st, ph, side, fmem, imem, aux, mates, opps)
+        elif tid == SCHEMA:
+            schema_demo.decide(st, ph, side, fmem, imem, aux, mates, opps)
+        elif tid == BRIAN:
+            brian.decide(st, ph, side, fmem, imem, aux, mates, opps)
+        elif tid == AIK:
+            aik.decide(st, ph, side, fmem, imem, aux, mates, opps)
+        elif tid == BRAITENBERG:
+            braitenberg.decide(st, ph, side, fmem, imem, aux, mates, opps)
+        elif tid == MARKET:
+            market.decide(st, ph, side, fmem, imem, aux, mates, opps)
+    return any_team
+
 
 @njit(cache=True)
 def decide_team(tid, st, ph, side, fmem, imem, aux, mates, opps):
-    if tid == GOTOBALL:
-        gotoball.decide(st, ph, side, fmem, imem, aux, mates, opps)
-    elif tid == NULL:
-        null.decide(st, ph, side, fmem, imem, aux, mates, opps)
-    elif tid == BASIC:
-        basic.decide(st, ph, side, fmem, imem, aux, mates, opps)
-    elif tid == SCHEMA:
-        schema_demo.decide(st, ph, side, fmem, imem, aux, mates, opps)
-    elif tid == BRIAN:
-        brian.decide(st, ph, side, fmem, imem, aux, mates, opps)
-    elif tid == AIK:
-        aik.decide(st, ph, side, fmem, imem, aux, mates, opps)
-    elif tid == BRAITENBERG:
-        braitenberg.decide(st, ph, side, fmem, imem, aux, mates, opps)
-    elif tid == MARKET:
-        market.decide(st, ph, side, fmem, imem, aux, mates, opps)
+    """Team ``tid``'s decision for ``side`` (nothing for EMPTY or an unknown id)."""
+    _decide_one_team(tid, st, ph, side, fmem, imem, aux, mates, opps)
 
 
 @njit(cache=True, inline="always")

@@ -857,7 +857,7 @@ def _command(st, k, s, fx, fy, cur):
         st.commands[k, C_SPEED] = min(1.0, m)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     n = stop - first

@@ -10,7 +10,7 @@ from antsoccer.sim.sensing import heading, team_range
 from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     for k in range(first, stop):

@@ -208,7 +208,7 @@ def steer_sc(st, ph, k, pairs, n_pairs):
     return vec(x, y)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     t0 = time_ms(st, ph) == 0
