@@ -25,18 +25,22 @@ BASIC, SCHEMA, BRIAN, AIK = 3, 4, 5, 6
 MARKET = 7
 BRAITENBERG = 8
 
+_KERNELS = {NULL: null.decide, GOTOBALL: gotoball.decide, BASIC: basic.decide,
+            SCHEMA: schema_demo.decide, BRIAN: brian.decide, AIK: aik.decide,
+            MARKET: market.decide, BRAITENBERG: braitenberg.decide}
 #: each team id's kernel, inlined where the id is a compile-time constant (the same Python
 #: function compiled into the caller: the kernels themselves stay ordinary functions, so
 #: a loop over run-time ids calls them, as before, instead of compiling nine bodies in)
-_INLINED = {tid: njit(inline="always")(kernel.py_func) for tid, kernel in (
-    (NULL, null.decide), (GOTOBALL, gotoball.decide), (BASIC, basic.decide),
-    (SCHEMA, schema_demo.decide), (BRIAN, brian.decide), (AIK, aik.decide),
-    (MARKET, market.decide), (BRAITENBERG, braitenberg.decide))}
+_INLINED = {tid: njit(inline="always")(getattr(kernel, "py_func", kernel))
+            for tid, kernel in _KERNELS.items()}
 
 
 def _decide_one_team(tid, st, ph, side, fmem, imem, aux, mates, opps):
-    """Compiled only (see its overload)."""
-    raise NotImplementedError
+    """Team tid's kernel, when run as Python (numba switched off); compiled code uses the
+    overload below."""
+    kernel = _KERNELS.get(tid)
+    if kernel is not None:
+        kernel(st, ph, side, fmem, imem, aux, mates, opps)
 
 
 @overload(_decide_one_team, prefer_literal=True)
