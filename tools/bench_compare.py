@@ -89,7 +89,8 @@ def main(argv=None) -> int:
         for case, parts in best["old"].items():
             for part, old in parts.items():
                 new = best["new"][case][part]
-                print(f"{case:24s} {part:22s} {old:7.2f} {new:7.2f} {new / old:8.2f}")
+                ratio = f"{new / old:8.2f}" if old > 0 else f"{'-':>8s}"  # NullTeam: 0.00
+                print(f"{case:24s} {part:22s} {old:7.2f} {new:7.2f} {ratio}")
         return 0
     print(f"{'case':28s} {'old':>10s} {'new':>10s} {'new/old':>8s}")
     for case, old in best["old"].items():

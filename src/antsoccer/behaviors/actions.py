@@ -44,6 +44,7 @@ import numpy as np
 from numba import njit
 
 from antsoccer.behaviors.fields import (
+    ZERO_FORCE,
     attraction,
     circular_approach,
     facing,
@@ -290,6 +291,22 @@ def drive_along(st, ph, k, fx, fy):
     the heading wrapped to [0, 2 pi) and mirrored to the world, the speed the force's
     length clipped to 1; a zero force keeps the robot's heading and stops it."""
     h_own, speed = to_command(fx, fy, 0.0)
+    _command(st, ph, k, h_own, speed)
+
+
+@njit(cache=True, inline="always")
+def command_heading(st, ph, k, fx, fy, h_own):
+    """:func:`drive_along` given the force's own-frame heading ``h_own`` = atan2(fy, fx),
+    computed by the caller (used only when the force is not zero)."""
+    m = math.sqrt(fx * fx + fy * fy)
+    if m <= ZERO_FORCE:
+        _command(st, ph, k, 0.0, 0.0)
+    else:
+        _command(st, ph, k, h_own, min(1.0, m))
+
+
+@njit(cache=True, inline="always")
+def _command(st, ph, k, h_own, speed):
     if speed > 0.0:
         st.commands[k, C_HEADING] = mirror_heading(ph, k, h_own if h_own >= 0.0
                                                    else h_own + 2.0 * math.pi)

@@ -28,6 +28,9 @@ from numba import njit
 from antsoccer.sim.fdlibm import atan2, cos, sin
 from antsoccer.sim.vec import CLEAR
 
+#: a force no longer than this is zero: the robot stops (:func:`to_command`)
+ZERO_FORCE = 1e-12
+
 
 @njit(cache=True)
 def attraction(dx, dy, ramp):
@@ -196,7 +199,7 @@ def to_command(fx, fy, current_heading):
 
     A zero force keeps the current heading and stops."""
     m = math.sqrt(fx * fx + fy * fy)
-    if m <= 1e-12:
+    if m <= ZERO_FORCE:
         return current_heading, 0.0
     return atan2(fy, fx), min(1.0, m)
 

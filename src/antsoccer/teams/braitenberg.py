@@ -39,6 +39,7 @@ fmem float64:
   F_REWARD_SUM, F_REWARD_N  sum and count of immediate rewards this game (diagnostics)
   [F_TEAM, +LT.TF)       per-team state of the tick (``learner_tick.TF_*``)
   [F_DIAG, +30)          immediate rewards per (closest, action): sums, then counts
+  [F_LANES, +LT.LANES)   scratch of the team's drive commands (``learner_tick.act_all``)
   [imem[IM_OFF_Q], +S*A)        the Q table, entry s * 5 + a
   [imem[IM_OFF_N], +S*A)        visit counts of the entries (the count-based step size)
   [imem[IM_OFF_E], +NMAX*S*A)   eligibility traces, one block of S*A per robot
@@ -67,7 +68,8 @@ from antsoccer.sim.sensing import team_range, time_ms
 from antsoccer.sim.state import I_TICK
 from antsoccer.teams import learner_tick as LT
 
-LAYOUT_VERSION = 4  # 3: the visit counts after the Q table; 4: lists of live traces
+LAYOUT_VERSION = 5  # 3: the visit counts after the Q table; 4: lists of live traces;
+# 5: the scratch of LT.act_all before the Q table
 N_ACT = QL.N_ACTIONS
 NMAX = MAX_TEAM_SIZE  # robots a memory can serve (any team size up to this)
 
@@ -75,7 +77,8 @@ NMAX = MAX_TEAM_SIZE  # robots a memory can serve (any team size up to this)
 F_REWARD_SUM, F_REWARD_N = LT.LP, LT.LP + 1
 F_TEAM = 48  # LT.TF slots: the per-team state of the tick (LT.TF_*)
 F_DIAG = 64  # 2 x 15 slots: sum and count of immediate rewards per (closest, action)
-F_HEADER = 128
+F_LANES = 128  # LT.LANES slots: the scratch of LT.act_all
+F_HEADER = F_LANES + LT.LANES
 # delayed reward modes (LearnerConfig.delayed_reward_mode, in DELAYED_MODES order)
 DELAYED_PER_ROBOT, DELAYED_ONCE, DELAYED_TARGET, DELAYED_TERMINAL, DELAYED_PER_ROBOT_TARGET = \
     range(5)
@@ -238,8 +241,10 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
             imem[IM_ACTION_COUNT + a2] += 1
             if explored:
                 imem[IM_EXPLORED] += 1
-        LT.act(st, ph, first, n, i, fmem, mates, opps, tf, ti, ri, aux)
         aux[k, 1] = s_now
+    # every robot acts on this tick's decisions (an action reads only its own robot's)
+    LT.act_all(st, ph, first, n, fmem, mates, opps, tf, ti, ri, aux,
+               fmem[F_LANES:F_LANES + LT.LANES])
 
 
 # -- the Python side ------------------------------------------------------------------

@@ -44,9 +44,11 @@ import numpy as np
 from numba import njit
 
 from antsoccer.behaviors import actions as A
+from antsoccer.config import MAX_TEAM_SIZE
 from antsoccer.learning.config import DELAYED_MODES
 from antsoccer.learning.rewards import REWARD_MODES, action_reward, touch_events
 from antsoccer.learning.state import cell_of, fill_picture, state_from_picture
+from antsoccer.sim.fdlibm_lanes import atan2_lanes, padded
 from antsoccer.sim.sensing import (
     can_kick,
     ego_ball_xy,
@@ -86,6 +88,11 @@ TF = 5
 # the ball's cell
 TI_NO, TI_PREV_LT, TI_JS, TI_CELL = range(4)
 TI = 4
+
+#: scratch of :func:`act_all`: four arrays of LANE_W doubles (a team of up to
+#: MAX_TEAM_SIZE robots, rounded up to whole vectors)
+LANE_W = padded(MAX_TEAM_SIZE)
+LANES = 4 * LANE_W
 
 BALL_JUMP = 0.1  # m in one tick: only a reset moves the ball this far (max 0.025 m/tick)
 
@@ -251,25 +258,63 @@ def start_action(ri, rf, i, s_now, now, tf):
 
 
 @njit(cache=True, inline="always")
-def act(st, ph, first, n, i, lp, mates, opps, tf, ti, ri, aux):
-    """Robot first + i runs its current action for this tick (the goalie, i = n - 1, its
-    fixed code): drive command, kick when it wants to and can; ``aux[k, 0]`` = action id,
-    ``ri[i, RI_KICKED]`` = kicked (field players)."""
+def action_force(st, ph, first, n, i, lp, mates, opps, tf, ti, ri, aux):
+    """Robot first + i's current action for this tick (the goalie, i = n - 1, its fixed
+    code): (fx, fy, want_kick), the force in the team's own frame and whether it wants to
+    kick (the caller adds ``can_kick``); ``aux[k, 0]`` = action id."""
     k = first + i
-    goalie_i = n - 1
     hdg = mirror_heading(ph, k, heading(st, k))
     bx = tf[TF_BX]
     by = tf[TF_BY]
-    if i == goalie_i:
-        fx, fy, want = A.goalie(mates[i, 0], mates[i, 1], bx, by, hdg, lp, ph)
+    if i == n - 1:
         aux[k, 0] = A.GOALIE
-    else:
-        a = ri[i, RI_ACTION]
-        fx, fy, want = A.field_player(a, i, mates, n, goalie_i, st.ints[I_TICK] > 0, opps,
-                                      ti[TI_NO], bx, by, hdg, lp, ph)
-        aux[k, 0] = a
-    A.drive_along(st, ph, k, fx, fy)
+        return A.goalie(mates[i, 0], mates[i, 1], bx, by, hdg, lp, ph)
+    a = ri[i, RI_ACTION]
+    aux[k, 0] = a
+    return A.field_player(a, i, mates, n, n - 1, st.ints[I_TICK] > 0, opps, ti[TI_NO], bx,
+                          by, hdg, lp, ph)
+
+
+@njit(cache=True, inline="always")
+def kick_if(st, ph, first, n, i, want, ri):
+    """Robot first + i kicks when it wants to and can; ``ri[i, RI_KICKED]`` = kicked
+    (field players)."""
+    k = first + i
     kick = want and can_kick(st, ph, k)
     st.commands[k, C_KICK] = 1.0 if kick else 0.0
-    if i != goalie_i:
+    if i != n - 1:
         ri[i, RI_KICKED] = 1 if kick else 0
+
+
+@njit(cache=True, inline="always")
+def act(st, ph, first, n, i, lp, mates, opps, tf, ti, ri, aux):
+    """Robot first + i runs its current action for this tick (:func:`action_force`): drive
+    command (:func:`~antsoccer.behaviors.actions.drive_along`), kick when it wants to and
+    can."""
+    fx, fy, want = action_force(st, ph, first, n, i, lp, mates, opps, tf, ti, ri, aux)
+    A.drive_along(st, ph, first + i, fx, fy)
+    kick_if(st, ph, first, n, i, want, ri)
+
+
+@njit(cache=True, inline="always")
+def act_all(st, ph, first, n, lp, mates, opps, tf, ti, ri, aux, lanes):
+    """:func:`act` for every robot of the team, the same commands bit for bit, with the
+    drive headings' ``atan2`` computed side by side (:func:`~antsoccer.sim.fdlibm_lanes.
+    atan2_lanes`: one branch-free vector pass instead of one table-driven call per robot).
+
+    ``lanes`` float64[>= LANES] scratch: the forces' y and x, the headings and the wishes
+    to kick, LANE_W each."""
+    fy = lanes[:LANE_W]
+    fx = lanes[LANE_W:2 * LANE_W]
+    h = lanes[2 * LANE_W:3 * LANE_W]
+    want = lanes[3 * LANE_W:LANES]
+    for i in range(n):
+        x, y, w = action_force(st, ph, first, n, i, lp, mates, opps, tf, ti, ri, aux)
+        fx[i] = x
+        fy[i] = y
+        want[i] = 1.0 if w else 0.0
+    atan2_lanes(fy, fx, h, n)
+    for i in range(n):
+        k = first + i
+        A.command_heading(st, ph, k, fx[i], fy[i], h[i])
+        kick_if(st, ph, first, n, i, want[i] != 0.0, ri)
