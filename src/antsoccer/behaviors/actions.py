@@ -189,7 +189,7 @@ def support_field(mx, my, bx, by, me, prm, half_length):
     return fx, fy
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def field_player(action, me, team, n_team, goalie, see_others, opps, n_opps, bx, by, hdg,
                  prm, ph):
     """One tick of a field player's action, own frame.
@@ -271,7 +271,7 @@ def goalie_spot(bx, by, prm, ph):
     return x, min(G, max(-G, y))
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def goalie(mx, my, bx, by, hdg, prm, ph):
     """The goalie (not learned): (fx, fy, want_kick), own frame."""
     x, y = goalie_spot(bx, by, prm, ph)

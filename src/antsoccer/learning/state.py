@@ -130,7 +130,7 @@ def _clear(a, b):
     return a * CLEAR < b or b * CLEAR < a or (a == math.inf and b == math.inf)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def state_from_picture(ball_cell, team, n_team, me, see_others, opps, n_opps, bx, by,
                        half_length, half_width, rows, cols):
     """:func:`state_of`, bit for bit, from rows filled by :func:`fill_picture` (team and

@@ -141,7 +141,7 @@ def new_game(ri, rf):
             rf[i, j] = 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def sense(st, ph, side, first, n, lp, mates, opps, tf, ti, ri, rf, rows, cols):
     """The start of a tick: the team's picture and the last tick's events.
 
