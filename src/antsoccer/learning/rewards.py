@@ -99,7 +99,7 @@ def apply_delayed(q, hist, size, head, count, sign, magnitude, alpha, toward=Fal
             q[entry] += alpha * sign * magnitude / k
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def touch_events(st, ph, side, first, n, mates, n_o, opps, see, bx, by, prev_lt, margin):
     """Who touched the ball in the last tick, for side `side` (robots first..first+n-1).
 

@@ -108,7 +108,7 @@ def state_of(bx, by, team, n_team, me, see_others, opps, n_opps, half_length, ha
     return encode(cell, closest_code(d_me, d_mate, d_opp), dominance_code(ours, theirs))
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def fill_picture(rows_xy, n, bx, by, half_length, half_width, rows, cols):
     """Columns 2 and 3 of rows_xy[:n] (float64[>=n, >=4], own-frame (x, y) in columns 0
     and 1): each robot's squared centre distance to the ball (m^2) and its cell (as a

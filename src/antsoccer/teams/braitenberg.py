@@ -102,7 +102,7 @@ RF = LT.RF
 # -- the compiled kernel --------------------------------------------------------------
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _blocks(fmem, imem):
     """Views of the shared tick layout: ri [NMAX, RI], rf [NMAX, RF], tf [TF], ti [TI]."""
     nmax = imem[IM_NMAX]
