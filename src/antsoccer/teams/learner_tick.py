@@ -13,7 +13,9 @@ A tick, for a team of ``n`` robots ``first..first+n-1`` (the last, player 0, the
    a re-centred ball, a goal), noted per field player;
 2. for each field player, :func:`decision_due`; when due, :func:`finished_reward` pays
    the action that ends (if one is pending) and :func:`start_action` starts the next;
-3. :func:`act` -- every robot runs its current action (the goalie its fixed code).
+3. :func:`act` -- every robot runs its current action (the goalie its fixed code);
+   the team runs all five at once, :func:`act_all`, whose drive headings share one
+   vector pass of ``atan2``.
 
 Layouts (one for both callers):
 
@@ -28,8 +30,10 @@ Layouts (one for both callers):
 - ``mates`` float64[>= n, >= 4] / ``opps`` float64[>= n_o, >= 4]: own-frame positions (m),
   squared distances to the ball (m^2) and cells (the picture of :func:`sense`).
 
-The per-robot steps are inlined into their callers (``inline="always"``): as calls they
-cost the learning team ~6% of its speed.
+The per-robot steps, and the sensing, the state and the actions they use, are inlined
+into their callers (``inline="always"``): numba passes the ``WorldState`` and ``Physics``
+tuples to a called function field by field, and inlining saved ~30 % of the team's
+time (README, "Speed").
 
 Time: ``now`` and ``lp[L_INTERVAL]`` share one unit, the caller's clock (the team counts
 ms of game time, the environment ticks), and ``ri[:, RI_LAST]`` holds ``now`` at the
