@@ -4,9 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as hst
 
+from antsoccer.config import MatchConfig
 from antsoccer.envs.batch import EnvConfig, GameBatch
 from antsoccer.learning.config import LearnerConfig
+from antsoccer.sim.state import I_TICK
+from antsoccer.sim.world import World
 from antsoccer.teams import learner_tick as LT
 from antsoccer.teams.braitenberg import LearningTeam
 
@@ -76,3 +81,36 @@ def test_env_learner_rule_uses_the_teams_parameters():
     same = np.arange(LT.LP) != LT.L_INTERVAL
     np.testing.assert_array_equal(b.prm[same], team.fmem[:LT.LP][same])
     assert b.prm[LT.L_INTERVAL] * b.ph.dt * 1000.0 == team.fmem[LT.L_INTERVAL]
+
+
+@settings(max_examples=60, deadline=None)
+@given(n=hst.integers(1, 11), data=hst.data())
+def test_act_all_commands_every_robot_as_act_does(n, data):
+    """The team's act_all (every robot's force first, then their headings' atan2 in one
+    vector pass) gives act's commands, kick flags and labels, robot by robot, bit for bit."""
+    w = World(MatchConfig(west_size=n, east_size=5), 0)
+    xs = hst.floats(-1.3, 1.3, allow_nan=False)
+    ys = hst.floats(-0.7, 0.7, allow_nan=False)
+    for k in range(n + 5):
+        w.place_robot(k, data.draw(xs), data.draw(ys), data.draw(hst.floats(0.0, 6.28)))
+    w.place_ball(data.draw(xs), data.draw(ys), 0.0, 0.0)
+    w.st.ints[I_TICK] = 1
+    lp = LT.learner_params(LearnerConfig())
+    mates, opps = np.zeros((22, 4)), np.zeros((22, 4))
+    tf, ti = np.zeros(LT.TF), np.zeros(LT.TI, np.int64)
+    ri, rf = np.zeros((11, LT.RI), np.int64), np.zeros((11, LT.RF))
+    LT.new_game(ri, rf)
+    LT.sense(w.st, w.ph, 0, 0, n, lp, mates, opps, tf, ti, ri, rf, 3, 3)
+    ri[:n, LT.RI_ACTION] = data.draw(hst.lists(hst.integers(0, 4), min_size=n, max_size=n))
+    out = []
+    for team_wide in (False, True):
+        w.st.commands[:] = 0.0
+        r = ri.copy()
+        aux = np.zeros((n + 5, 2), np.int64)
+        if team_wide:
+            LT.act_all(w.st, w.ph, 0, n, lp, mates, opps, tf, ti, r, aux, np.zeros(LT.LANES))
+        else:
+            for i in range(n):
+                LT.act(w.st, w.ph, 0, n, i, lp, mates, opps, tf, ti, r, aux)
+        out.append((w.st.commands.tobytes(), r.tobytes(), aux.tobytes()))
+    assert out[0] == out[1]
