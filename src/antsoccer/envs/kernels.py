@@ -32,7 +32,8 @@ Layouts (all per game ``g``; ``NF`` = field players of the learning side):
 - ``team[g]`` float64[N, 4]: own-frame positions of the learning side's robots (then
   their squared distances to the ball and cells: ``learner_tick.sense``'s picture);
   ``opp[g]`` float64[N, 4]: the same of the opponents (first ``gi[GI_NO]``);
-- ``gf[g]`` float64[GF]: the tick's per-team slots ``learner_tick.TF_*``; ``gi[g]``
+- ``gf[g]`` float64[GF]: the tick's per-team slots ``learner_tick.TF_*``, then
+  ``learner_tick.act_all``'s scratch (from ``GF_LANES``); ``gi[g]``
   int64[GI]: the tick's ``learner_tick.TI_*``, then slots ``GI_*``;
 - ``ri[g]`` int64[NF, RI] / ``rf[g]`` float64[NF, RF]: the tick's per-robot slots
   ``learner_tick.RI_*`` / ``RF_*``;
@@ -72,8 +73,10 @@ from antsoccer.teams.learner_tick import (
     RI_STATE,
 )
 
-# per-game floats: the tick's TF_* slots (ball, its distance to their goal, last ball)
-GF = 8
+# per-game floats: the tick's TF_* slots (ball, its distance to their goal, last ball),
+# then the scratch of the actions' drive commands (learner_tick.act_all)
+GF_LANES = 8
+GF = GF_LANES + LT.LANES
 # per-game ints: the tick's TI_* slots (opponents seen, last toucher, the last
 # just_scored seen), then ticks of this step, goals for and against in this step, game over
 GI_NO, GI_JS = LT.TI_NO, LT.TI_JS
@@ -215,9 +218,13 @@ def act(st, ph, ep, prm, team, opp, gf, gi, ri, raw_in, aux):
     """Commands of the learning side for this tick: actions (or raw commands), goalie."""
     first, stop = team_range(ph, ep.side)
     n = stop - first
+    if not ep.raw:  # the learning team's own act, headings in one vector pass
+        LT.act_all(st, ph, first, n, prm, team, opp, gf, gi, ri, aux,
+                   gf[GF_LANES:GF_LANES + LT.LANES])
+        return
     goalie_i = n - 1
     for i in range(n):
-        if i == goalie_i or not ep.raw:
+        if i == goalie_i:
             LT.act(st, ph, first, n, i, prm, team, opp, gf, gi, ri, aux)
             continue
         # raw commands go to the robot as given (heading in the team's frame)
