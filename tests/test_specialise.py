@@ -123,3 +123,27 @@ def test_a_team_ids_loop_types_that_teams_kernel_alone_inlined(tmp_path):
     assert "compiled: []" in out.stdout
     assert "aik helpers: 0" in out.stdout
     assert "standalone: 0" in out.stdout
+
+
+def test_a_run_time_team_id_runs_that_teams_kernel():
+    """decide_team with a run-time id (as the environments call it) runs the kernel of
+    that id, for every built-in team, and nothing for EMPTY."""
+    from antsoccer.sim.world import World
+    from antsoccer.teams.dispatch import _KERNELS, EMPTY, decide_team
+    from antsoccer.teams.registry import all_teams, no_memory
+
+    memories = {s.team_id: s.make_memory for s in all_teams() if s.team_id >= 0}
+    for tid in (*sorted(_KERNELS), EMPTY):
+        out = []
+        for run_time in (True, False):
+            w = World(MatchConfig(), 5)
+            w.st.commands[:] = -1.0
+            f, i = memories.get(tid, no_memory)(w.cfg, 0, 5)
+            args = (w.st, w.ph, 0, f, i, np.zeros((10, 2), np.int64), np.zeros((10, 4)),
+                    np.zeros((10, 4)))
+            if run_time:
+                decide_team(np.int64(tid), *args)
+            elif tid in _KERNELS:
+                _KERNELS[tid](*args)
+            out.append(w.st.commands.copy())
+        assert out[0].tobytes() == out[1].tobytes(), tid

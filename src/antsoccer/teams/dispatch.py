@@ -35,6 +35,27 @@ _INLINED = {tid: njit(inline="always")(getattr(kernel, "py_func", kernel))
             for tid, kernel in _KERNELS.items()}
 
 
+def _runtime_chain(items):
+    """An if-chain over (team id, kernel) pairs for a run-time id, made from the pairs
+    themselves (one link per pair, each inlined into the one before: the chain compiles
+    to plain comparisons and calls), so that _KERNELS is the only list of teams."""
+    if not items:
+        return njit(inline="always")(
+            lambda tid, st, ph, side, fmem, imem, aux, mates, opps: None)
+    (tid0, kernel), rest = items[0], _runtime_chain(items[1:])
+
+    def link(tid, st, ph, side, fmem, imem, aux, mates, opps):
+        if tid == tid0:
+            kernel(st, ph, side, fmem, imem, aux, mates, opps)
+        else:
+            rest(tid, st, ph, side, fmem, imem, aux, mates, opps)
+    return njit(inline="always")(link)
+
+
+#: a run-time id's kernel (nothing for EMPTY or an unknown id)
+_ANY_TEAM = _runtime_chain(sorted(_KERNELS.items()))
+
+
 def _decide_one_team(tid, st, ph, side, fmem, imem, aux, mates, opps):
     """Team tid's kernel, when run as Python (numba switched off); compiled code uses the
     overload below."""
@@ -58,22 +79,7 @@ def _decide_one_team_impl(tid, st, ph, side, fmem, imem, aux, mates, opps):
         return one
 
     def any_team(tid, st, ph, side, fmem, imem, aux, mates, opps):
-        if tid == GOTOBALL:
-            gotoball.decide(st, ph, side, fmem, imem, aux, mates, opps)
-        elif tid == NULL:
-            null.decide(st, ph, side, fmem, imem, aux, mates, opps)
-        elif tid == BASIC:
-            basic.decide(st, ph, side, fmem, imem, aux, mates, opps)
-        elif tid == SCHEMA:
-            schema_demo.decide(st, ph, side, fmem, imem, aux, mates, opps)
-        elif tid == BRIAN:
-            brian.decide(st, ph, side, fmem, imem, aux, mates, opps)
-        elif tid == AIK:
-            aik.decide(st, ph, side, fmem, imem, aux, mates, opps)
-        elif tid == BRAITENBERG:
-            braitenberg.decide(st, ph, side, fmem, imem, aux, mates, opps)
-        elif tid == MARKET:
-            market.decide(st, ph, side, fmem, imem, aux, mates, opps)
+        _ANY_TEAM(tid, st, ph, side, fmem, imem, aux, mates, opps)
     return any_team
 
 
