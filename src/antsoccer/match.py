@@ -8,6 +8,7 @@ Built-in teams run inside one compiled loop (no Python per tick); a Python
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 from numba import literally, njit
@@ -149,6 +150,14 @@ def sized_config(cfg: MatchConfig, west, east) -> MatchConfig:
     return cfg.with_(**changes) if changes else cfg
 
 
+@lru_cache(maxsize=64)
+def _layout(cfg: MatchConfig):
+    """(Physics, formation table, player numbers) of a config: the same for every game of a
+    run, and building them is about a fifth of a game's set-up time.  Callers copy the
+    arrays (the cached ones must stay as built)."""
+    return physics_of(cfg), formation_table(cfg), players_of(cfg)
+
+
 #: pairs of teams that played a game in this process (their code is compiled or loaded)
 _SEEN_PAIRS: set = set()
 #: pairs whose compile notice was printed (once per process)
@@ -185,9 +194,9 @@ class Game:
         cfg = sized_config(config or MatchConfig(), west, east)
         self.cfg = cfg
         self.seed = int(seed)
-        self.ph = physics_of(cfg)
-        self.spots = formation_table(cfg)
-        self.players = players_of(cfg)
+        self.ph, spots, players = _layout(cfg)
+        self.spots = spots.copy()
+        self.players = players.copy()
         n = cfg.west_size + cfg.east_size
         self.st: WorldState = empty_state(n)
         init_world(self.st, self.ph, self.spots, self.seed)

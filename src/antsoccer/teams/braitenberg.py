@@ -55,6 +55,8 @@ imem int64:
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from numba import njit
 
@@ -403,4 +405,11 @@ class LearningTeam:
 
 def make_memory(cfg, side: int, seed: int):
     """Registry hook: a fresh learner (uniform table, default config) for one game."""
-    return LearningTeam().memory(cfg, side, seed)
+    return LearningTeam(_default_config()).memory(cfg, side, seed)
+
+
+@lru_cache(maxsize=1)
+def _default_config() -> LearnerConfig:
+    """The default LearnerConfig, built (and validated) once: a registry game makes a fresh
+    learner each time, and validating the config is most of that."""
+    return LearnerConfig()
