@@ -90,7 +90,7 @@ def closest_to_xy(px, py, qx, qy, mates, n_m):
     return True
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")  # called with an array: inlined, no argument stores
 def closest_to_offsets(px, py, qx, qy, rows, n, rs):
     """:func:`closest_to_xy` over teammates given as centre offsets (``sense_side_offsets``,
     robots of radius rs): a trig-free surface vector decides every teammate whose
