@@ -1,0 +1,196 @@
+"""A/B of one module's old and new code in the same process, timed in tight alternation.
+
+``tools/bench_compare.py`` runs each tree in its own processes, a round at a time; on this
+project's shared machine the speed drifts by 10-30 % between rounds, so it cannot see a
+gain of a few per cent.  This tool loads an old copy of one module beside the current one
+(``importlib``, under another name: every other module is the current tree's), compiles
+the same timing loop around each, and times them in turns a few milliseconds apart, many
+pairs, so that drift hits both alike.  It prints the median of the pairs' ratios
+(new / old) with their interquartile range::
+
+    git worktree add /tmp/old HEAD~1
+    python tools/ab_inprocess.py /tmp/old/src/antsoccer/teams/brian.py --case brian:brian
+    python tools/ab_inprocess.py /tmp/old/src/antsoccer/sim/physics.py --case brian:schema
+
+A team module (``antsoccer/teams/*.py``; its ``decide`` is timed for ``--side``) or the
+physics (``antsoccer/sim/physics.py``; ``physics_step``).  The ticks are those of
+``--games`` recorded games played by the current code; the loops replay them as
+``antsoccer bench --breakdown`` does, state load included, and count the ticks whose
+result differs from the game's (0 for both: the timed code is exact).  ``--control``
+times the current file against itself (the noise floor).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import importlib.util
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from numba import njit
+
+from antsoccer import breakdown as B
+from antsoccer.breakdown import load_state
+
+
+def load_copy(path: Path, module: str):
+    """The module `module` executed afresh from the file `path`, under another name, its
+    kernels compiled in this process (numba's cache files name the module they belong to:
+    those of the file's own module are not this copy's)."""
+    from numba.core.caching import NullCache
+    from numba.core.dispatcher import Dispatcher
+
+    name = module + "__ab_old"
+    spec = importlib.util.spec_from_file_location(name, path)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[name] = mod
+    spec.loader.exec_module(mod)
+    for obj in vars(mod).values():
+        if isinstance(obj, Dispatcher):
+            obj._cache = NullCache()
+    return mod
+
+
+def module_of(path: Path) -> str:
+    """``.../antsoccer/teams/brian.py`` -> ``antsoccer.teams.brian``."""
+    parts = path.resolve().with_suffix("").parts
+    return ".".join(parts[len(parts) - 1 - parts[::-1].index("antsoccer"):])
+
+
+def decide_loop(decide):
+    """A loop replaying the tape's decisions through `decide` (a team's kernel, inlined as
+    the game loop inlines it) `reps` times; returns the robot-ticks whose command differs
+    from the game's."""
+    decide = njit(inline="always")(decide.py_func)
+
+    @njit(_nrt=False)
+    def loop(st, ph, side, fmem, imem, aux, mates, opps, n, robots, ball, ints, before,
+             kicked, rng, after, reps):
+        lo = 0 if side == 0 else ph.n_west
+        hi = ph.n_west if side == 0 else ph.n_west + ph.n_east
+        bad = 0
+        for _ in range(reps):
+            for t in range(n):
+                load_state(st, t, robots, ball, ints, before, kicked, rng)
+                decide(st, ph, side, fmem, imem, aux, mates, opps)
+                for k in range(lo, hi):
+                    for c in range(3):
+                        a = st.commands[k, c]
+                        b = after[t, k, c]
+                        if a != b and not (a != a and b != b):
+                            bad += 1
+        return bad
+
+    return loop
+
+
+def physics_loop(step):
+    """A loop replaying the tape's physics through `step` `reps` times; returns the ticks
+    whose resulting robots, ball or counters differ from the next recorded tick's."""
+
+    @njit(_nrt=False)
+    def loop(st, ph, spots, n, robots, ball, ints, after, kicked, rng, reps):
+        bad = 0
+        for _ in range(reps):
+            for t in range(n):
+                load_state(st, t, robots, ball, ints, after, kicked, rng)
+                step(st, ph, spots)
+                if t + 1 < n:
+                    same = st.rng[0] == rng[t + 1]
+                    for k in range(st.robots.shape[0]):
+                        for c in range(st.robots.shape[1]):
+                            same = same and st.robots[k, c] == robots[t + 1, k, c]
+                    for c in range(st.ball.shape[0]):
+                        same = same and st.ball[c] == ball[t + 1, c]
+                    for c in range(st.ints.shape[0]):
+                        same = same and st.ints[c] == ints[t + 1, c]
+                    bad += 0 if same else 1
+        return bad
+
+    return loop
+
+
+class Timed:
+    """One variant's loop over every tape; ``run(reps)`` -> (us per tick, differing)."""
+
+    def __init__(self, mod, tapes, side: int, physics: bool):
+        self.tapes = tapes
+        self.side = side
+        self.physics = physics
+        self.loop = physics_loop(mod.physics_step) if physics else decide_loop(mod.decide)
+
+    def run(self, reps: int) -> tuple[float, int]:
+        bad = 0
+        start = time.perf_counter()
+        for tape in self.tapes:
+            g = tape.game
+            st = B._scratch(tape)
+            if self.physics:
+                bad += self.loop(st, g.ph, g.spots, tape.n, tape.robots, tape.ball,
+                                 tape.ints, tape.after, tape.kicked, tape.rng, reps)
+            else:
+                f, i = B._fresh_memory(tape, self.side)
+                bad += self.loop(st, g.ph, self.side, f, i, np.zeros_like(g.aux),
+                                 np.zeros_like(g.mates), np.zeros_like(g.opps), tape.n,
+                                 tape.robots, tape.ball, tape.ints, tape.before,
+                                 tape.kicked, tape.rng, tape.after, reps)
+        ticks = sum(t.n for t in self.tapes) * reps
+        return (time.perf_counter() - start) * 1e6 / ticks, bad
+
+
+def compare(old: Timed, new: Timed, pairs: int, reps: int) -> dict:
+    """Time the two in turns (`pairs` pairs, the order alternating); the ratios' median and
+    quartiles, and each variant's median time."""
+    ratios, t_old, t_new = [], [], []
+    for p in range(pairs):
+        first, second = (old, new) if p % 2 == 0 else (new, old)
+        a = first.run(reps)[0]
+        b = second.run(reps)[0]
+        o, n = (a, b) if first is old else (b, a)
+        t_old.append(o)
+        t_new.append(n)
+        ratios.append(n / o)
+    q1, med, q3 = statistics.quantiles(ratios, n=4)
+    return {"median": med, "q1": q1, "q3": q3, "old_us": statistics.median(t_old),
+            "new_us": statistics.median(t_new)}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("old_file", type=Path, help="the old copy of the module (a .py file)")
+    ap.add_argument("--case", default="brian:brian", help="WEST:EAST of the recorded games")
+    ap.add_argument("--side", type=int, default=0, choices=(0, 1),
+                    help="the team timed: 0 West, 1 East")
+    ap.add_argument("--games", type=int, default=3)
+    ap.add_argument("--pairs", type=int, default=30)
+    ap.add_argument("--reps", type=int, default=8, help="replays of the tapes per timing")
+    ap.add_argument("--control", action="store_true",
+                    help="time the current file against a second copy of itself")
+    a = ap.parse_args(argv)
+    module = module_of(a.old_file)
+    physics = module == "antsoccer.sim.physics"
+    if not physics and not module.startswith("antsoccer.teams."):
+        ap.error(f"{module}: give a team module or antsoccer/sim/physics.py")
+    new_mod = importlib.import_module(module)
+    old_mod = load_copy(Path(new_mod.__file__) if a.control else a.old_file, module)
+    west, east = a.case.split(":")
+    tapes = [B.record(west, east, seed) for seed in range(a.games)]
+    old = Timed(old_mod, tapes, a.side, physics)
+    new = Timed(new_mod, tapes, a.side, physics)
+    bad = {"old": old.run(1)[1], "new": new.run(1)[1]}
+    part = "physics" if physics else f"{module.rsplit('.', 1)[1]} ({'WE'[a.side]})"
+    r = compare(old, new, a.pairs, a.reps)
+    print(f"{a.case}, {part}: {sum(t.n for t in tapes)} ticks; differing from the game: "
+          f"old {bad['old']}, new {bad['new']}")
+    print(f"  us per tick (state load included): old {r['old_us']:.3f}, new {r['new_us']:.3f}"
+          f"; new/old median {r['median']:.3f} (quartiles {r['q1']:.3f}-{r['q3']:.3f}, "
+          f"{a.pairs} pairs)")
+    return 1 if any(bad.values()) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
