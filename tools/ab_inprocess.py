@@ -69,7 +69,7 @@ def decide_loop(decide):
 
     @njit(_nrt=False)
     def loop(st, ph, side, fmem, imem, aux, mates, opps, n, robots, ball, ints, before,
-             kicked, rng, after, reps):
+             kicked, rng, after, reps, check):
         lo = 0 if side == 0 else ph.n_west
         hi = ph.n_west if side == 0 else ph.n_west + ph.n_east
         bad = 0
@@ -77,7 +77,7 @@ def decide_loop(decide):
             for t in range(n):
                 load_state(st, t, robots, ball, ints, before, kicked, rng)
                 decide(st, ph, side, fmem, imem, aux, mates, opps)
-                for k in range(lo, hi):
+                for k in range(lo, hi if check else lo):
                     for c in range(3):
                         a = st.commands[k, c]
                         b = after[t, k, c]
@@ -93,13 +93,13 @@ def physics_loop(step):
     whose resulting robots, ball or counters differ from the next recorded tick's."""
 
     @njit(_nrt=False)
-    def loop(st, ph, spots, n, robots, ball, ints, after, kicked, rng, reps):
+    def loop(st, ph, spots, n, robots, ball, ints, after, kicked, rng, reps, check):
         bad = 0
         for _ in range(reps):
             for t in range(n):
                 load_state(st, t, robots, ball, ints, after, kicked, rng)
                 step(st, ph, spots)
-                if t + 1 < n:
+                if check and t + 1 < n:
                     same = st.rng[0] == rng[t + 1]
                     for k in range(st.robots.shape[0]):
                         for c in range(st.robots.shape[1]):
@@ -115,7 +115,8 @@ def physics_loop(step):
 
 
 class Timed:
-    """One variant's loop over every tape; ``run(reps)`` -> (us per tick, differing)."""
+    """One variant's loop over every tape; ``run(reps, check)`` -> (us per tick, differing
+    results: counted only with `check`, which is not timed as the game runs)."""
 
     def __init__(self, mod, tapes, side: int, physics: bool):
         self.tapes = tapes
@@ -123,7 +124,7 @@ class Timed:
         self.physics = physics
         self.loop = physics_loop(mod.physics_step) if physics else decide_loop(mod.decide)
 
-    def run(self, reps: int) -> tuple[float, int]:
+    def run(self, reps: int, check: bool = False) -> tuple[float, int]:
         bad = 0
         start = time.perf_counter()
         for tape in self.tapes:
@@ -131,13 +132,13 @@ class Timed:
             st = B._scratch(tape)
             if self.physics:
                 bad += self.loop(st, g.ph, g.spots, tape.n, tape.robots, tape.ball,
-                                 tape.ints, tape.after, tape.kicked, tape.rng, reps)
+                                 tape.ints, tape.after, tape.kicked, tape.rng, reps, check)
             else:
                 f, i = B._fresh_memory(tape, self.side)
                 bad += self.loop(st, g.ph, self.side, f, i, np.zeros_like(g.aux),
                                  np.zeros_like(g.mates), np.zeros_like(g.opps), tape.n,
                                  tape.robots, tape.ball, tape.ints, tape.before,
-                                 tape.kicked, tape.rng, tape.after, reps)
+                                 tape.kicked, tape.rng, tape.after, reps, check)
         ticks = sum(t.n for t in self.tapes) * reps
         return (time.perf_counter() - start) * 1e6 / ticks, bad
 
@@ -181,7 +182,7 @@ def main(argv=None) -> int:
     tapes = [B.record(west, east, seed) for seed in range(a.games)]
     old = Timed(old_mod, tapes, a.side, physics)
     new = Timed(new_mod, tapes, a.side, physics)
-    bad = {"old": old.run(1)[1], "new": new.run(1)[1]}
+    bad = {"old": old.run(1, check=True)[1], "new": new.run(1, check=True)[1]}
     part = "physics" if physics else f"{module.rsplit('.', 1)[1]} ({'WE'[a.side]})"
     r = compare(old, new, a.pairs, a.reps)
     print(f"{a.case}, {part}: {sum(t.n for t in tapes)} ticks; differing from the game: "
