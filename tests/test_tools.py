@@ -68,3 +68,29 @@ def test_profile_compiled_annotates_the_hottest_instruction():
     assert out.returncode == 0, out.stderr
     assert "__main__.probe_sum: 3 samples" in out.stdout
     assert "+00000 100.0 %" in out.stdout
+
+
+def _ab_inprocess(old_file: Path):
+    return subprocess.run([sys.executable, str(TOOLS / "ab_inprocess.py"), str(old_file),
+                           "--case", "gotoball:gotoball", "--games", "1", "--pairs", "4",
+                           "--reps", "1"], capture_output=True, text=True, timeout=600)
+
+
+def test_ab_inprocess_times_an_old_copy_and_checks_it_against_the_game(tmp_path):
+    """An unchanged copy of a team's module decides every tick as the recorded game did
+    and gets a ratio; a copy that drives at half speed is caught (exit status 1)."""
+    src = (Path(__file__).resolve().parents[1] / "src" / "antsoccer" / "teams"
+           / "gotoball.py").read_text()
+    same = tmp_path / "same" / "antsoccer" / "teams" / "gotoball.py"
+    slow = tmp_path / "slow" / "antsoccer" / "teams" / "gotoball.py"
+    for path, text in ((same, src), (slow, src.replace("C_SPEED] = 1.0", "C_SPEED] = 0.5"))):
+        path.parent.mkdir(parents=True)
+        path.write_text(text)
+    out = _ab_inprocess(same)
+    assert out.returncode == 0, out.stderr
+    assert "gotoball:gotoball, gotoball (W): 2401 ticks; differing from the game: old 0, new 0" \
+        in out.stdout
+    assert "new/old median" in out.stdout and "4 pairs" in out.stdout
+    out = _ab_inprocess(slow)
+    assert out.returncode == 1, out.stderr
+    assert "differing from the game: old 12005, new 0" in out.stdout  # 5 robots x 2401
