@@ -290,7 +290,7 @@ def _univector(px, py, ux, uy):
     return ux * c2 - uy * s2, ux * s2 + uy * c2
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _approach(rx, ry, bx, by, ux, uy, fmem):
     """Unit field of the circular approach: robot at r, ball at b, aim direction u."""
     behind = fmem[F_PRM + BEHIND]
@@ -321,7 +321,7 @@ def _approach(rx, ry, bx, by, ux, uy, fmem):
     return _unit(fx, fy)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _walls(x, y, L, W, GW, cxx, cyy, crr, fmem):
     sphere = fmem[F_PRM + WALL_SPHERE]
     safety = fmem[F_PRM + WALL_SAFETY]
@@ -350,7 +350,7 @@ def _walls(x, y, L, W, GW, cxx, cyy, crr, fmem):
     return g * fx, g * fy
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _robots(fmem, kl, n, n_o, x, y, mate_gain, opp_gain):
     """Repulsion from the other robots (centres in the scratch views)."""
     sphere = fmem[F_PRM + ROBOT_SPHERE]
@@ -492,7 +492,7 @@ def _near_segment(px, py, ax, ay, vx, vy, ivv, r2):
     return dx * dx + dy * dy < r2
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _blocked(fmem, i, n, n_o, ax, ay, bx, by, r2):
     """How many robots (robot i excepted) are within sqrt(r2) of the segment a-b."""
     vx = bx - ax
@@ -733,7 +733,7 @@ def _dodge(fmem, n_o, bx, by, ux, uy, jammed):
 # -- shots ---------------------------------------------------------------------------------
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def aim_point(fmem, n_o, bx, by, L, GW):
     """y on their goal line of the centre of the widest gap of the mouth (shrunk by
     aim_margin) not hidden by an opponent, as seen from the ball (0 if none is free)."""
