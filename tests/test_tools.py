@@ -94,3 +94,19 @@ def test_ab_inprocess_times_an_old_copy_and_checks_it_against_the_game(tmp_path)
     out = _ab_inprocess(slow)
     assert out.returncode == 1, out.stderr
     assert "differing from the game: old 12005, new 0" in out.stdout  # 5 robots x 2401
+
+
+def test_bench_compare_setup_times_a_games_set_up_in_both_trees():
+    """--setup prints each one-tick game's milliseconds in both trees and their ratio
+    (here both trees are this one)."""
+    src = Path(__file__).resolve().parents[1] / "src"
+    out = subprocess.run([sys.executable, str(TOOLS / "bench_compare.py"), str(src),
+                          "--setup", "--rounds", "1"], capture_output=True, text=True,
+                         timeout=900)
+    assert out.returncode == 0, out.stderr
+    rows = {line[:28].strip(): line[28:].split() for line in out.stdout.splitlines()[1:]}
+    assert set(rows) == {"learning v brian, by name", "training game v brian",
+                         "gotoball v gotoball"}
+    for old, new, ratio in rows.values():
+        assert 0.0 < float(old) < 50.0 and 0.0 < float(new) < 50.0
+        assert abs(float(ratio) - float(new) / float(old)) < 0.01

@@ -13,6 +13,9 @@ prints, per case, the best simulated seconds per wall second of each tree and th
 the machine stayed alike).  ``--breakdown`` compares the parts of a tick instead
 (``antsoccer bench --breakdown``'s microseconds of the physics and of each side's
 decision, the least of each tree's runs), and ``--cases market:schema,...`` picks cases.
+``--setup`` compares a game's set-up instead: milliseconds per one-tick game (least of 5
+runs of 300) of the learning team vs BrianTeam by name, of a training game
+(``training.play_game``, as the curriculum and ``sweep`` play them) and of GoToBall mirror.
 """
 
 from __future__ import annotations
@@ -51,6 +54,33 @@ for case in sys.argv[1].split(","):
 print(json.dumps(out))
 """
 
+SETUP_CHILD = """
+import json, time
+from antsoccer.config import MatchConfig, RulesConfig
+from antsoccer.learning.config import LearnerConfig
+from antsoccer.match import Game
+from antsoccer.teams.braitenberg import LearningTeam
+from antsoccer.training import play_game
+m = MatchConfig(rules=RulesConfig(length_s=0.05))  # one tick: the set-up is the game
+team = LearningTeam(LearnerConfig())
+games = {
+    "learning v brian, by name": lambda i: Game("braitenberg", "brian", i, m).run(),
+    "training game v brian": lambda i: play_game(team, "brian", seed=i, config=m),
+    "gotoball v gotoball": lambda i: Game("gotoball", "gotoball", i, m).run(),
+}
+out = {}
+for name, play in games.items():
+    play(0)  # compile / load
+    runs = []
+    for _ in range(5):
+        t = time.perf_counter()
+        for i in range(300):
+            play(i)
+        runs.append((time.perf_counter() - t) / 300 * 1e3)
+    out[name] = min(runs)
+print(json.dumps(out))
+"""
+
 
 def run_tree(src: Path, *args: str, child: str = CHILD):
     env = dict(os.environ, PYTHONPATH=str(src))
@@ -68,6 +98,8 @@ def main(argv=None) -> int:
                     help="compare the physics' and each team's microseconds per tick")
     ap.add_argument("--cases", default="gotoball:gotoball,market:schema,braitenberg:brian",
                     help="WEST:EAST,... for --breakdown")
+    ap.add_argument("--setup", action="store_true",
+                    help="compare a game's set-up (ms per one-tick game) instead")
     args = ap.parse_args(argv)
     if not (args.old_src / "antsoccer" / "__init__.py").is_file():
         ap.error(f"{args.old_src} holds no antsoccer package")
@@ -81,6 +113,9 @@ def main(argv=None) -> int:
                     mine = best[name].setdefault(case, {})
                     for part, us in parts.items():
                         mine[part] = min(mine.get(part, float("inf")), us)
+            elif args.setup:
+                for case, ms in run_tree(src, child=SETUP_CHILD).items():
+                    best[name][case] = min(best[name].get(case, float("inf")), ms)
             else:
                 for case, v in run_tree(src, str(args.seconds)).items():
                     best[name][case] = max(best[name].get(case, 0.0), v)
@@ -91,6 +126,12 @@ def main(argv=None) -> int:
                 new = best["new"][case][part]
                 ratio = f"{new / old:8.2f}" if old > 0 else f"{'-':>8s}"  # NullTeam: 0.00
                 print(f"{case:24s} {part:22s} {old:7.2f} {new:7.2f} {ratio}")
+        return 0
+    if args.setup:
+        print(f"{'game (one tick)':28s} {'old ms':>8s} {'new ms':>8s} {'new/old':>8s}")
+        for case, old in best["old"].items():
+            new = best["new"][case]
+            print(f"{case:28s} {old:8.3f} {new:8.3f} {new / old:8.2f}")
         return 0
     print(f"{'case':28s} {'old':>10s} {'new':>10s} {'new/old':>8s}")
     for case, old in best["old"].items():
