@@ -153,7 +153,7 @@ def sized_config(cfg: MatchConfig, west, east) -> MatchConfig:
 @lru_cache(maxsize=64)
 def _layout(cfg: MatchConfig):
     """(Physics, formation table, player numbers) of a config: the same for every game of a
-    run, and building them is about a fifth of a game's set-up time.  Callers copy the
+    run, and building them took a third of a game's Python set-up.  Callers copy the
     arrays (the cached ones must stay as built)."""
     return physics_of(cfg), formation_table(cfg), players_of(cfg)
 
