@@ -70,10 +70,10 @@ def test_profile_compiled_annotates_the_hottest_instruction():
     assert "+00000 100.0 %" in out.stdout
 
 
-def _ab_inprocess(old_file: Path):
+def _ab_inprocess(old_file: Path, *more: str):
     return subprocess.run([sys.executable, str(TOOLS / "ab_inprocess.py"), str(old_file),
                            "--case", "gotoball:gotoball", "--games", "1", "--pairs", "4",
-                           "--reps", "1"], capture_output=True, text=True, timeout=600)
+                           "--reps", "1", *more], capture_output=True, text=True, timeout=600)
 
 
 def test_ab_inprocess_times_an_old_copy_and_checks_it_against_the_game(tmp_path):
@@ -110,3 +110,18 @@ def test_bench_compare_setup_times_a_games_set_up_in_both_trees():
     for old, new, ratio in rows.values():
         assert 0.0 < float(old) < 50.0 and 0.0 < float(new) < 50.0
         assert abs(float(ratio) - float(new) / float(old)) < 0.01
+
+
+def test_ab_inprocess_times_a_helper_modules_copy_through_its_team(tmp_path):
+    """With --via, the old copy of a helper module (the sensing) is what the re-executed
+    team module calls: a copy that sees the ball 1 cm off is caught."""
+    src = (Path(__file__).resolve().parents[1] / "src" / "antsoccer" / "sim"
+           / "sensing.py").read_text()
+    exact = "return vec(st.ball[BX] - st.robots[k, RX], st.ball[BY] - st.robots[k, RY])"
+    assert exact in src
+    off = tmp_path / "antsoccer" / "sim" / "sensing.py"
+    off.parent.mkdir(parents=True)
+    off.write_text(src.replace(exact, exact[:-1] + " + 0.01)"))
+    out = _ab_inprocess(off, "--via", "antsoccer.teams.gotoball")
+    assert out.returncode == 1, out.stderr
+    assert "gotoball (W): 2401 ticks; differing from the game: old 12005, new 0" in out.stdout

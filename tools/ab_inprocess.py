@@ -13,7 +13,10 @@ pairs, so that drift hits both alike.  It prints the median of the pairs' ratios
     python tools/ab_inprocess.py /tmp/old/src/antsoccer/sim/physics.py --case brian:schema
 
 A team module (``antsoccer/teams/*.py``; its ``decide`` is timed for ``--side``) or the
-physics (``antsoccer/sim/physics.py``; ``physics_step``).  The ticks are those of
+physics (``antsoccer/sim/physics.py``; ``physics_step``); a helper module with ``--via``,
+the modules that import it down to the team's, which are executed afresh against the old
+copy (``--via antsoccer.teams.learner_tick,antsoccer.teams.braitenberg`` for
+``behaviors/actions.py``).  The ticks are those of
 ``--games`` recorded games played by the current code; the loops replay them as
 ``antsoccer bench --breakdown`` does, state load included, and count the ticks whose
 result differs from the game's (0 for both: the timed code is exact).  ``--control``
@@ -37,22 +40,42 @@ from antsoccer import breakdown as B
 from antsoccer.breakdown import load_state
 
 
-def load_copy(path: Path, module: str):
+def load_copy(path: Path, module: str, via: tuple[str, ...] = ()):
     """The module `module` executed afresh from the file `path`, under another name, its
     kernels compiled in this process (numba's cache files name the module they belong to:
-    those of the file's own module are not this copy's)."""
+    those of the file's own module are not this copy's).
+
+    With `via` (module names, in import order, the last a team module), the copy is a
+    helper module's: each of `via` is executed afresh too, from its current file, while
+    the modules before it are the copies (in ``sys.modules`` and as attributes of their
+    packages, so that both ``import a.b as c`` and ``from a import b`` find them); the
+    copy of the last one is returned.  Everything is put back afterwards."""
     from numba.core.caching import NullCache
     from numba.core.dispatcher import Dispatcher
 
-    name = module + "__ab_old"
-    spec = importlib.util.spec_from_file_location(name, path)
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules[name] = mod
-    spec.loader.exec_module(mod)
-    for obj in vars(mod).values():
-        if isinstance(obj, Dispatcher):
-            obj._cache = NullCache()
-    return mod
+    swapped = []  # (name, the module it replaced)
+    try:
+        mod = None
+        for name, file in ((module, path), *((v, importlib.import_module(v).__file__)
+                                              for v in via)):
+            spec = importlib.util.spec_from_file_location(name + "__ab_old", file)
+            mod = importlib.util.module_from_spec(spec)
+            sys.modules[name + "__ab_old"] = mod
+            spec.loader.exec_module(mod)
+            for obj in vars(mod).values():
+                if isinstance(obj, Dispatcher):
+                    obj._cache = NullCache()
+            if via:  # the next ones import this copy under the module's own name
+                parent, _, child = name.rpartition(".")
+                swapped.append((name, sys.modules[name]))
+                sys.modules[name] = mod
+                setattr(sys.modules[parent], child, mod)
+        return mod
+    finally:
+        for name, real in reversed(swapped):
+            parent, _, child = name.rpartition(".")
+            sys.modules[name] = real
+            setattr(sys.modules[parent], child, real)
 
 
 def module_of(path: Path) -> str:
@@ -169,21 +192,29 @@ def main(argv=None) -> int:
     ap.add_argument("--games", type=int, default=3)
     ap.add_argument("--pairs", type=int, default=30)
     ap.add_argument("--reps", type=int, default=8, help="replays of the tapes per timing")
+    ap.add_argument("--via", default="",
+                    help="for a helper module: the modules that import it, in import order, "
+                         "ending with the team's (e.g. antsoccer.teams.learner_tick,"
+                         "antsoccer.teams.braitenberg)")
     ap.add_argument("--control", action="store_true",
                     help="time the current file against a second copy of itself")
     a = ap.parse_args(argv)
     module = module_of(a.old_file)
-    physics = module == "antsoccer.sim.physics"
-    if not physics and not module.startswith("antsoccer.teams."):
-        ap.error(f"{module}: give a team module or antsoccer/sim/physics.py")
-    new_mod = importlib.import_module(module)
-    old_mod = load_copy(Path(new_mod.__file__) if a.control else a.old_file, module)
+    via = tuple(v for v in a.via.split(",") if v)
+    timed = via[-1] if via else module
+    physics = timed == "antsoccer.sim.physics"
+    if not physics and not timed.startswith("antsoccer.teams."):
+        ap.error(f"{timed}: give a team module or antsoccer/sim/physics.py (or a helper "
+                 "module with --via ending in one)")
+    new_mod = importlib.import_module(timed)
+    old_file = Path(importlib.import_module(module).__file__) if a.control else a.old_file
+    old_mod = load_copy(old_file, module, via)
     west, east = a.case.split(":")
     tapes = [B.record(west, east, seed) for seed in range(a.games)]
     old = Timed(old_mod, tapes, a.side, physics)
     new = Timed(new_mod, tapes, a.side, physics)
     bad = {"old": old.run(1, check=True)[1], "new": new.run(1, check=True)[1]}
-    part = "physics" if physics else f"{module.rsplit('.', 1)[1]} ({'WE'[a.side]})"
+    part = "physics" if physics else f"{timed.rsplit('.', 1)[1]} ({'WE'[a.side]})"
     r = compare(old, new, a.pairs, a.reps)
     print(f"{a.case}, {part}: {sum(t.n for t in tapes)} ticks; differing from the game: "
           f"old {bad['old']}, new {bad['new']}")
