@@ -110,7 +110,7 @@ def _receiver_offset(action, me, j, team, goalie, prm, half_length):
     return True, half_length - team[j, 0], team[j, 1]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def pass_receiver(action, me, team, n_team, goalie, see_others, prm, half_length):
     """Team index of the receiver of a pass (-1: nobody eligible): the least distance
     (hypot), the first of equals."""
@@ -147,7 +147,7 @@ def pass_receiver(action, me, team, n_team, goalie, see_others, prm, half_length
     return best
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def support_field(mx, my, bx, by, me, prm, half_length):
     """Towards their goal, away from the ball (spring) and out of the ball-goal lane."""
     gx = half_length
