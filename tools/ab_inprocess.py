@@ -16,11 +16,11 @@ A team module (``antsoccer/teams/*.py``; its ``decide`` is timed for ``--side``)
 physics (``antsoccer/sim/physics.py``; ``physics_step``); a helper module with ``--via``,
 the modules that import it down to the team's, which are executed afresh against the old
 copy (``--via antsoccer.teams.learner_tick,antsoccer.teams.braitenberg`` for
-``behaviors/actions.py``).  The ticks are those of
-``--games`` recorded games played by the current code; the loops replay them as
-``antsoccer bench --breakdown`` does, state load included, and count the ticks whose
-result differs from the game's (0 for both: the timed code is exact).  ``--control``
-times the current file against itself (the noise floor).
+``behaviors/actions.py``).  The ticks are those of ``--games`` recorded games played by
+the current code; the loops replay them as ``antsoccer bench --breakdown`` does, state
+load included, and count the ticks whose result differs from the game's (0 for both: the
+timed code is exact).  ``--control`` times the current file against a second copy of
+itself (the noise floor).
 """
 
 from __future__ import annotations
