@@ -108,8 +108,12 @@ def test_bench_compare_setup_times_a_games_set_up_in_both_trees():
     assert set(rows) == {"learning v brian, by name", "training game v brian",
                          "gotoball v gotoball"}
     for old, new, ratio in rows.values():
-        assert 0.0 < float(old) < 50.0 and 0.0 < float(new) < 50.0
-        assert abs(float(ratio) - float(new) / float(old)) < 0.01
+        old, new, ratio = float(old), float(new), float(ratio)
+        assert 0.0 < old < 50.0 and 0.0 < new < 50.0
+        # the times are printed to 0.001 ms and the ratio to 0.01: bounds of those roundings
+        lo = (new - 0.0005) / (old + 0.0005) - 0.005
+        hi = (new + 0.0005) / max(old - 0.0005, 1e-9) + 0.005
+        assert lo <= ratio <= hi, (old, new, ratio)
 
 
 def test_ab_inprocess_times_a_helper_modules_copy_through_its_team(tmp_path):
