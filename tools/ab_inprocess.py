@@ -37,7 +37,7 @@ import numpy as np
 from numba import njit
 
 from antsoccer import breakdown as B
-from antsoccer.breakdown import load_state
+from antsoccer.breakdown import differing_robots, load_state
 
 
 def load_copy(path: Path, module: str, via: tuple[str, ...] = ()):
@@ -100,12 +100,8 @@ def decide_loop(decide):
             for t in range(n):
                 load_state(st, t, robots, ball, ints, before, kicked, rng)
                 decide(st, ph, side, fmem, imem, aux, mates, opps)
-                for k in range(lo, hi if check else lo):
-                    for c in range(3):
-                        a = st.commands[k, c]
-                        b = after[t, k, c]
-                        if a != b and not (a != a and b != b):
-                            bad += 1
+                if check:
+                    bad += differing_robots(st, after, t, lo, hi)
         return bad
 
     return loop
@@ -147,21 +143,22 @@ class Timed:
         self.physics = physics
         self.loop = physics_loop(mod.physics_step) if physics else decide_loop(mod.decide)
 
+    def _args(self, tape, reps: int, check: bool) -> tuple:
+        """The loop's arguments for one tape: a fresh state (and fresh team memory)."""
+        g = tape.game
+        st = B._scratch(tape)
+        if self.physics:
+            return (st, g.ph, g.spots, tape.n, tape.robots, tape.ball, tape.ints,
+                    tape.after, tape.kicked, tape.rng, reps, check)
+        f, i = B._fresh_memory(tape, self.side)
+        return (st, g.ph, self.side, f, i, np.zeros_like(g.aux), np.zeros_like(g.mates),
+                np.zeros_like(g.opps), tape.n, tape.robots, tape.ball, tape.ints,
+                tape.before, tape.kicked, tape.rng, tape.after, reps, check)
+
     def run(self, reps: int, check: bool = False) -> tuple[float, int]:
-        bad = 0
+        calls = [self._args(tape, reps, check) for tape in self.tapes]  # set-up not timed
         start = time.perf_counter()
-        for tape in self.tapes:
-            g = tape.game
-            st = B._scratch(tape)
-            if self.physics:
-                bad += self.loop(st, g.ph, g.spots, tape.n, tape.robots, tape.ball,
-                                 tape.ints, tape.after, tape.kicked, tape.rng, reps, check)
-            else:
-                f, i = B._fresh_memory(tape, self.side)
-                bad += self.loop(st, g.ph, self.side, f, i, np.zeros_like(g.aux),
-                                 np.zeros_like(g.mates), np.zeros_like(g.opps), tape.n,
-                                 tape.robots, tape.ball, tape.ints, tape.before,
-                                 tape.kicked, tape.rng, tape.after, reps, check)
+        bad = sum(self.loop(*args) for args in calls)
         ticks = sum(t.n for t in self.tapes) * reps
         return (time.perf_counter() - start) * 1e6 / ticks, bad
 

@@ -91,6 +91,21 @@ def physics_kernel(st, ph, spots, n, robots, ball, ints, after, kicked, rng):
         physics_step(st, ph, spots)
 
 
+@njit(cache=True, inline="always")
+def differing_robots(st, after, t, lo, hi):
+    """How many of robots lo..hi-1 have a command (heading, speed, kick) other than the
+    game's after[t] (bit for bit; NaN equals NaN)."""
+    bad = 0
+    for k in range(lo, hi):
+        for c in range(3):
+            a = st.commands[k, c]
+            b = after[t, k, c]
+            if a != b and not (a != a and b != b):
+                bad += 1
+                break
+    return bad
+
+
 @njit(cache=True, _nrt=False)
 def decide_kernel(st, ph, tid, side, fmem, imem, aux, mates, opps, n,
                   robots, ball, ints, before, kicked, rng, after, check):
@@ -104,13 +119,7 @@ def decide_kernel(st, ph, tid, side, fmem, imem, aux, mates, opps, n,
         load_state(st, t, robots, ball, ints, before, kicked, rng)
         decide_team(literally(tid), st, ph, side, fmem, imem, aux, mates, opps)
         if check:
-            for k in range(lo, hi):
-                for c in range(3):
-                    a = st.commands[k, c]
-                    b = after[t, k, c]
-                    if a != b and not (a != a and b != b):
-                        bad += 1
-                        break
+            bad += differing_robots(st, after, t, lo, hi)
     return bad
 
 
