@@ -208,8 +208,10 @@ def _alive(pid: int) -> bool:
 
 def _start_reproduce(tmp_path, *extra):
     out = tmp_path / "run"
+    # far more games than the tests wait for: on a warm cache 200 short games could all
+    # end between the poll that sees the first ones and the signal sent after it
     proc = subprocess.Popen([sys.executable, "-m", "antsoccer", "reproduce", "--seeds", "2",
-                             "--games", "100", "--length", "20", "--opponents", "empty",
+                             "--games", "5000", "--length", "20", "--opponents", "empty",
                              "--workers", "2", "--out", str(out), *extra],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             start_new_session=True)
