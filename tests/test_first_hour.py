@@ -207,14 +207,21 @@ def _alive(pid: int) -> bool:
 
 
 def _start_reproduce(tmp_path, *extra):
+    """A reproduce run in its own process group, as a terminal starts it.  Far more games
+    than the tests wait for: 200 short games can all end within one poll of the store."""
     out = tmp_path / "run"
-    # far more games than the tests wait for: on a warm cache 200 short games could all
-    # end between the poll that sees the first ones and the signal sent after it
-    proc = subprocess.Popen([sys.executable, "-m", "antsoccer", "reproduce", "--seeds", "2",
-                             "--games", "5000", "--length", "20", "--opponents", "empty",
-                             "--workers", "2", "--out", str(out), *extra],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            start_new_session=True)
+    # A process started with SIGINT ignored (pytest run in the background of a shell,
+    # under nohup) passes that on, and Python then keeps ignoring it: give the child a
+    # caught SIGINT to inherit, which exec turns back into the default (Ctrl-C works).
+    ignored = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        proc = subprocess.Popen([sys.executable, "-m", "antsoccer", "reproduce", "--seeds",
+                                 "2", "--games", "5000", "--length", "20", "--opponents",
+                                 "empty", "--workers", "2", "--out", str(out), *extra],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                start_new_session=True)
+    finally:
+        signal.signal(signal.SIGINT, ignored)
     return proc, out
 
 
