@@ -23,10 +23,27 @@ def test_round_trip(tmp_path):
     assert back.score[-1].tolist() == [res.west_goals, res.east_goals] or back.n_ticks == 201
 
 
-def test_recorded_frames_match_the_unrecorded_game():
-    a = play_game("gotoball", "gotoball", 4, CFG, record=True)
-    b = play_game("gotoball", "gotoball", 4, CFG)
+@pytest.mark.parametrize(("west", "east"), [("gotoball", "gotoball"), ("braitenberg", "market")])
+def test_recorded_frames_match_the_unrecorded_game(west, east):
+    """The recording loop and the plain one (two compiled loops) play the same game, and
+    the recording's row t is the game at the start of tick t, stepped from Python."""
+    from antsoccer.match import Game
+    from antsoccer.sim.physics import physics_step
+    from antsoccer.sim.state import BX, BY, HT, I_TICK, RX, RY
+
+    a = play_game(west, east, 4, CFG, record=True)
+    b = play_game(west, east, 4, CFG)
     assert (a.west_goals, a.east_goals, a.goals) == (b.west_goals, b.east_goals, b.goals)
+    rec = a.recording
+    g = Game(west, east, 4, CFG)
+    while g.st.ints[I_TICK] < g.ph.n_ticks:
+        t = g.st.ints[I_TICK]
+        assert np.array_equal(rec.robots[t], g.st.robots[:, [RX, RY, HT]].astype(np.float32)), t
+        assert np.array_equal(rec.ball[t], g.st.ball[[BX, BY]].astype(np.float32)), t
+        assert np.array_equal(rec.aux[t], g.aux), t
+        for side in (0, 1):
+            g.decide_side(side)
+        physics_step(g.st, g.ph, g.spots)
 
 
 def test_truncated_file_is_refused(tmp_path):

@@ -11,11 +11,8 @@ from antsoccer.match import Game
 
 def _args(g: Game):
     (wf, wi), (ef, ei) = g.mems
-    empty3 = np.zeros((0, g.ph.n_west + g.ph.n_east, 3), np.float32)
     return (g.st, g.ph, g.spots, g._team_id(0), g._team_id(1), wf, wi, ef, ei, g.aux,
-            g.mates, g.opps, g.goals, empty3, np.zeros((0, 2), np.float32),
-            np.zeros((0, 2), np.int16), np.zeros((0, empty3.shape[1], 2), np.int16),
-            np.zeros((0, empty3.shape[1], 2), np.float32))
+            g.mates, g.opps, g.goals)
 
 
 def test_specialised_loop_plays_the_dispatchers_game():

@@ -96,6 +96,31 @@ def test_ab_inprocess_times_an_old_copy_and_checks_it_against_the_game(tmp_path)
     assert "differing from the game: old 12005, new 0" in out.stdout  # 5 robots x 2401
 
 
+def test_ab_inprocess_times_whole_games_through_a_copy_of_the_game_loop(tmp_path):
+    """A copy of ``match.py`` is timed over whole games: one whose loop takes the recording
+    arrays too (as loops before 2026-12-22 did) plays the same game; one that stops 10
+    ticks early is caught."""
+    src = (Path(__file__).resolve().parents[1] / "src" / "antsoccer" / "match.py").read_text()
+    head = "def run_game(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps, goals):"
+    loop = "    while st.ints[I_TICK] < ph.n_ticks:\n        decide_both("
+    assert head in src and loop in src
+    old = tmp_path / "old" / "antsoccer" / "match.py"
+    short = tmp_path / "short" / "antsoccer" / "match.py"
+    for path, text in (
+            (old, src.replace(head, head[:-2] + ", r_robots, r_ball, r_score, r_aux, r_cmd):")),
+            (short, src.replace(loop, loop.replace("ph.n_ticks", "ph.n_ticks - 10"), 1))):
+        path.parent.mkdir(parents=True)
+        path.write_text(text)
+    out = _ab_inprocess(old)
+    assert out.returncode == 0, out.stderr
+    assert "gotoball:gotoball, whole games: 1 games; differing from the game: old 0, new 0" \
+        in out.stdout
+    assert "new/old median" in out.stdout
+    out = _ab_inprocess(short)
+    assert out.returncode == 1, out.stderr
+    assert "differing from the game: old 1, new 0" in out.stdout
+
+
 def test_bench_compare_setup_times_a_games_set_up_in_both_trees():
     """--setup prints each one-tick game's milliseconds in both trees and their ratio
     (here both trees are this one)."""

@@ -12,8 +12,11 @@ pairs, so that drift hits both alike.  It prints the median of the pairs' ratios
     python tools/ab_inprocess.py /tmp/old/src/antsoccer/teams/brian.py --case brian:brian
     python tools/ab_inprocess.py /tmp/old/src/antsoccer/sim/physics.py --case brian:schema
 
-A team module (``antsoccer/teams/*.py``; its ``decide`` is timed for ``--side``) or the
-physics (``antsoccer/sim/physics.py``; ``physics_step``); a helper module with ``--via``,
+A team module (``antsoccer/teams/*.py``; its ``decide`` is timed for ``--side``), the
+physics (``antsoccer/sim/physics.py``; ``physics_step``) or the game loop
+(``antsoccer/match.py``: whole games, ``game_loop``, from a fresh set-up each, which is not
+timed; both copies compiled afresh in this process, as where each function's code lies
+moves a game loop's speed by up to 10 %); a helper module with ``--via``,
 the modules that import it down to the team's, which are executed afresh against the old
 copy (``--via antsoccer.teams.learner_tick,antsoccer.teams.braitenberg`` for
 ``behaviors/actions.py``).  The ticks are those of ``--games`` recorded games played by
@@ -163,7 +166,55 @@ class Timed:
         return (time.perf_counter() - start) * 1e6 / ticks, bad
 
 
-def compare(old: Timed, new: Timed, pairs: int, reps: int) -> dict:
+class GameTimed:
+    """Whole games through a copy of ``antsoccer.match``'s ``game_loop``: ``run(reps,
+    check)`` -> (us per tick, games whose end differs from the current code's game)."""
+
+    def __init__(self, mod, west: str, east: str, seeds):
+        from inspect import signature
+
+        from antsoccer.match import Game
+
+        self.mod, self.west, self.east, self.seeds = mod, west, east, list(seeds)
+        # older loops took the recording arrays (empty: no recording) after the goals
+        self.recording_args = len(signature(mod.run_game.py_func).parameters) > 13
+        self.ends = []
+        for seed in self.seeds:
+            g = Game(west, east, seed)
+            g.run()
+            self.ends.append((g.st.robots.copy(), g.st.ball.copy(), g.st.ints.copy()))
+
+    def _args(self, g) -> tuple:
+        (wf, wi), (ef, ei) = g.mems
+        args = (g.st, g.ph, g.spots, g._team_id(0), g._team_id(1), wf, wi, ef, ei, g.aux,
+                g.mates, g.opps, g.goals)
+        if self.recording_args:
+            n = g.st.robots.shape[0]
+            args += (np.zeros((0, n, 3), np.float32), np.zeros((0, 2), np.float32),
+                     np.zeros((0, 2), np.int16), np.zeros((0, n, 2), np.int16),
+                     np.zeros((0, n, 2), np.float32))
+        return args
+
+    def run(self, reps: int, check: bool = False) -> tuple[float, int]:
+        from antsoccer.match import Game
+
+        games = [Game(self.west, self.east, s) for _ in range(reps) for s in self.seeds]
+        calls = [self._args(g) for g in games]  # set-up not timed
+        loop = self.mod.game_loop
+        start = time.perf_counter()
+        for args in calls:
+            loop(*args)
+        elapsed = time.perf_counter() - start
+        bad = 0
+        if check:
+            for g, (robots, ball, ints) in zip(games, self.ends * reps):
+                same = (np.array_equal(g.st.robots, robots) and np.array_equal(g.st.ball, ball)
+                        and np.array_equal(g.st.ints, ints))
+                bad += 0 if same else 1
+        return elapsed * 1e6 / sum(g.ph.n_ticks for g in games), bad
+
+
+def compare(old, new, pairs: int, reps: int) -> dict:
     """Time the two in turns (`pairs` pairs, the order alternating); the ratios' median and
     quartiles, and each variant's median time."""
     ratios, t_old, t_new = [], [], []
@@ -200,22 +251,29 @@ def main(argv=None) -> int:
     via = tuple(v for v in a.via.split(",") if v)
     timed = via[-1] if via else module
     physics = timed == "antsoccer.sim.physics"
-    if not physics and not timed.startswith("antsoccer.teams."):
-        ap.error(f"{timed}: give a team module or antsoccer/sim/physics.py (or a helper "
-                 "module with --via ending in one)")
-    new_mod = importlib.import_module(timed)
-    old_file = Path(importlib.import_module(module).__file__) if a.control else a.old_file
-    old_mod = load_copy(old_file, module, via)
+    games = timed == "antsoccer.match"
+    if not (physics or games or timed.startswith("antsoccer.teams.")):
+        ap.error(f"{timed}: give a team module, antsoccer/sim/physics.py or "
+                 "antsoccer/match.py (or a helper module with --via ending in a team's)")
+    current = Path(importlib.import_module(module).__file__)
+    old_mod = load_copy(current if a.control else a.old_file, module, via)
     west, east = a.case.split(":")
-    tapes = [B.record(west, east, seed) for seed in range(a.games)]
-    old = Timed(old_mod, tapes, a.side, physics)
-    new = Timed(new_mod, tapes, a.side, physics)
+    if games:  # both compiled here: code loaded from the cache lies elsewhere
+        old = GameTimed(old_mod, west, east, range(a.games))
+        new = GameTimed(load_copy(current, module), west, east, range(a.games))
+        part, load = "whole games", ""
+    else:
+        tapes = [B.record(west, east, seed) for seed in range(a.games)]
+        old = Timed(old_mod, tapes, a.side, physics)
+        new = Timed(importlib.import_module(timed), tapes, a.side, physics)
+        part = "physics" if physics else f"{timed.rsplit('.', 1)[1]} ({'WE'[a.side]})"
+        load = " (state load included)"
     bad = {"old": old.run(1, check=True)[1], "new": new.run(1, check=True)[1]}
-    part = "physics" if physics else f"{timed.rsplit('.', 1)[1]} ({'WE'[a.side]})"
     r = compare(old, new, a.pairs, a.reps)
-    print(f"{a.case}, {part}: {sum(t.n for t in tapes)} ticks; differing from the game: "
+    what = f"{a.games} games" if games else f"{sum(t.n for t in tapes)} ticks"
+    print(f"{a.case}, {part}: {what}; differing from the game: "
           f"old {bad['old']}, new {bad['new']}")
-    print(f"  us per tick (state load included): old {r['old_us']:.3f}, new {r['new_us']:.3f}"
+    print(f"  us per tick{load}: old {r['old_us']:.3f}, new {r['new_us']:.3f}"
           f"; new/old median {r['median']:.3f} (quartiles {r['q1']:.3f}-{r['q3']:.3f}, "
           f"{a.pairs} pairs)")
     return 1 if any(bad.values()) else 0

@@ -77,30 +77,43 @@ def note_goal(st, goals, n_goals):
 
 
 @njit(cache=True, _nrt=False)  # no reference counting: the whole loop allocates nothing
-def run_game(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps, goals,
-             rec_robots, rec_ball, rec_score, rec_aux, rec_cmd):
+def run_game(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps, goals):
     """Play all remaining ticks of a game between two built-in teams. Returns the goal count.
 
     The team ids are compile-time constants (``literally``): each pair of teams gets its
     own loop holding only those two teams' code, which runs 1.3-2x faster than one loop
     holding every team's.  Call it through ``game_loop``, which skips the dispatcher's
-    slow path for literal arguments.
+    slow path for literal arguments.  It holds no recording code either: the recorder's
+    branches, never taken, made this loop 3-10 % slower (README, "Speed");
+    :func:`run_recorded_game` is the recording loop.
     """
     n_goals = 0
-    record = rec_robots.shape[0] > 0
     while st.ints[I_TICK] < ph.n_ticks:
-        if record:
-            record_frame(st, ph, st.ints[I_TICK], rec_robots, rec_ball, rec_score, rec_aux, aux)
         decide_both(st, ph, literally(wid), literally(eid), wf, wi, ef, ei, aux, mates, opps)
-        if record:
-            record_commands(st, ph, st.ints[I_TICK], rec_cmd)
         physics_step(st, ph, spots)
         n_goals = note_goal(st, goals, n_goals)
     return n_goals
 
 
-#: run_game for a pair of team ids, compiled for that pair (see :mod:`antsoccer.specialise`)
+@njit(cache=True, _nrt=False)
+def run_recorded_game(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps, goals,
+                      rec_robots, rec_ball, rec_score, rec_aux, rec_cmd):
+    """:func:`run_game`, recording every tick: the frame before the decisions (positions,
+    headings, ``aux``, ball, score) and the commands after them, at row ``tick``."""
+    n_goals = 0
+    while st.ints[I_TICK] < ph.n_ticks:
+        record_frame(st, ph, st.ints[I_TICK], rec_robots, rec_ball, rec_score, rec_aux, aux)
+        decide_both(st, ph, literally(wid), literally(eid), wf, wi, ef, ei, aux, mates, opps)
+        record_commands(st, ph, st.ints[I_TICK], rec_cmd)
+        physics_step(st, ph, spots)
+        n_goals = note_goal(st, goals, n_goals)
+    return n_goals
+
+
+#: run_game / run_recorded_game for a pair of team ids, compiled for that pair (see
+#: :mod:`antsoccer.specialise`)
 game_loop = SpecialisedCache(run_game, (3, 4))
+recorded_game_loop = SpecialisedCache(run_recorded_game, (3, 4))
 
 
 @dataclass
@@ -158,24 +171,28 @@ def _layout(cfg: MatchConfig):
     return physics_of(cfg), formation_table(cfg), players_of(cfg)
 
 
-#: pairs of teams that played a game in this process (their code is compiled or loaded)
+#: (west, east, recorded) of the games played in this process (their loop is compiled or
+#: loaded)
 _SEEN_PAIRS: set = set()
-#: pairs whose compile notice was printed (once per process)
+#: the same keys, for the compile notices printed (once per process)
 _NOTICED_PAIRS: set = set()
 
 
-def _first_run_notice(west: str, east: str):
+def _first_run_notice(west: str, east: str, record: bool = False):
     """The first game of a pair compiles its game loop (numba; or loads it from the cache,
-    which says nothing): say so on stderr once it has compiled for NOTICE_AFTER_S."""
+    which says nothing): say so on stderr once it has compiled for NOTICE_AFTER_S.  A
+    recorded game has a loop of its own."""
     from contextlib import nullcontext
 
     from antsoccer.notice import CompileNotice
 
-    if (west, east) in _SEEN_PAIRS or (west, east) in _NOTICED_PAIRS:
+    key = (west, east, record)
+    if key in _SEEN_PAIRS or key in _NOTICED_PAIRS:
         return nullcontext()
-    return CompileNotice(f"compiling the game loop for {west} v {east} (first run only, "
-                      f"{COLD_COMPILE_HINT}; later runs load it from the cache)",
-                      on_print=lambda: _NOTICED_PAIRS.add((west, east)))
+    kind = "recording game loop" if record else "game loop"
+    return CompileNotice(f"compiling the {kind} for {west} v {east} (first run only, "
+                         f"{COLD_COMPILE_HINT}; later runs load it from the cache)",
+                         on_print=lambda: _NOTICED_PAIRS.add(key))
 
 
 #: what the first game of a pair costs with an empty numba cache (measured, README)
@@ -264,9 +281,9 @@ class Game:
         self.st.commands[first : first + n, 2] = kick
 
     def run(self, record: bool = False) -> GameResult:
-        with _first_run_notice(*self.names):
+        with _first_run_notice(*self.names, record):
             result = self._run(record)
-        _SEEN_PAIRS.add(tuple(self.names))
+        _SEEN_PAIRS.add((*self.names, record))
         return result
 
     def _run(self, record: bool) -> GameResult:
@@ -280,10 +297,13 @@ class Game:
         rec_cmd = np.zeros((T, n, 2), np.float32)
         (wf, wi), (ef, ei) = self.mems
         if self.compiled:
-            self.n_goals = game_loop(st, ph, self.spots, self._team_id(0), self._team_id(1),
-                                     wf, wi, ef, ei, self.aux, self.mates, self.opps,
-                                     self.goals, rec_robots, rec_ball, rec_score, rec_aux,
-                                     rec_cmd)
+            args = (st, ph, self.spots, self._team_id(0), self._team_id(1), wf, wi, ef, ei,
+                    self.aux, self.mates, self.opps, self.goals)
+            if record:
+                self.n_goals = recorded_game_loop(*args, rec_robots, rec_ball, rec_score,
+                                                  rec_aux, rec_cmd)
+            else:
+                self.n_goals = game_loop(*args)
         else:
             while st.ints[I_TICK] < ph.n_ticks:
                 if record:
