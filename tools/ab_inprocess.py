@@ -243,7 +243,9 @@ def main(argv=None) -> int:
     ap.add_argument("--via", default="",
                     help="for a helper module: the modules that import it, in import order, "
                          "ending with the team's (e.g. antsoccer.teams.learner_tick,"
-                         "antsoccer.teams.braitenberg)")
+                         "antsoccer.teams.braitenberg), or with antsoccer.match for whole "
+                         "games (e.g. antsoccer.teams.dispatch,antsoccer.match for a team's "
+                         "module)")
     ap.add_argument("--control", action="store_true",
                     help="time the current file against a second copy of itself")
     a = ap.parse_args(argv)
@@ -254,13 +256,13 @@ def main(argv=None) -> int:
     games = timed == "antsoccer.match"
     if not (physics or games or timed.startswith("antsoccer.teams.")):
         ap.error(f"{timed}: give a team module, antsoccer/sim/physics.py or "
-                 "antsoccer/match.py (or a helper module with --via ending in a team's)")
+                 "antsoccer/match.py (or a helper module with --via ending in one of them)")
     current = Path(importlib.import_module(module).__file__)
     old_mod = load_copy(current if a.control else a.old_file, module, via)
     west, east = a.case.split(":")
     if games:  # both compiled here: code loaded from the cache lies elsewhere
         old = GameTimed(old_mod, west, east, range(a.games))
-        new = GameTimed(load_copy(current, module), west, east, range(a.games))
+        new = GameTimed(load_copy(current, module, via), west, east, range(a.games))
         part, load = "whole games", ""
     else:
         tapes = [B.record(west, east, seed) for seed in range(a.games)]
