@@ -15,8 +15,8 @@ pairs, so that drift hits both alike.  It prints the median of the pairs' ratios
 A team module (``antsoccer/teams/*.py``; its ``decide`` is timed for ``--side``), the
 physics (``antsoccer/sim/physics.py``; ``physics_step``) or the game loop
 (``antsoccer/match.py``: whole games, ``game_loop``, from a fresh set-up each, which is not
-timed; both copies compiled afresh in this process, as where each function's code lies
-moves a game loop's speed by up to 10 %); a helper module with ``--via``,
+timed; both copies compiled afresh in this process: where each function's code lies can
+move a game loop's speed more than the change measured); a helper module with ``--via``,
 the modules that import it down to the team's, which are executed afresh against the old
 copy (``--via antsoccer.teams.learner_tick,antsoccer.teams.braitenberg`` for
 ``behaviors/actions.py``).  The ticks are those of ``--games`` recorded games played by
