@@ -15,8 +15,8 @@ pairs, so that drift hits both alike.  It prints the median of the pairs' ratios
 A team module (``antsoccer/teams/*.py``; its ``decide`` is timed for ``--side``), the
 physics (``antsoccer/sim/physics.py``; ``physics_step``) or the game loop
 (``antsoccer/match.py``: whole games, ``game_loop``, from a fresh set-up each, which is not
-timed; both copies compiled afresh in this process: where each function's code lies can
-move a game loop's speed more than the change measured); a helper module with ``--via``,
+timed; both copies compiled afresh in this process, alike); a helper module with
+``--via``,
 the modules that import it down to the team's, which are executed afresh against the old
 copy (``--via antsoccer.teams.learner_tick,antsoccer.teams.braitenberg`` for
 ``behaviors/actions.py``).  The ticks are those of ``--games`` recorded games played by
@@ -260,7 +260,7 @@ def main(argv=None) -> int:
     current = Path(importlib.import_module(module).__file__)
     old_mod = load_copy(current if a.control else a.old_file, module, via)
     west, east = a.case.split(":")
-    if games:  # both compiled here: code loaded from the cache lies elsewhere
+    if games:  # both compiled here, alike
         old = GameTimed(old_mod, west, east, range(a.games))
         new = GameTimed(load_copy(current, module, via), west, east, range(a.games))
         part, load = "whole games", ""
