@@ -145,6 +145,47 @@ def _new_game(fmem, imem):
 
 
 @njit(cache=True)
+def _goal_rewards(fmem, imem, js, n_field, learning):
+    """A goal in the last tick (js = +1 for us, -1 against): the delayed rewards of the
+    actions in each field player's history, and a fresh history.  Rare (a few ticks a
+    game), so it is a call of its own, out of the tick's code."""
+    sa = imem[IM_NS] * N_ACT
+    hs = imem[IM_HS]
+    oh = imem[IM_OFF_HIST]
+    oe = imem[IM_OFF_E]
+    oa = imem[IM_OFF_ACTIVE]
+    q = fmem[imem[IM_OFF_Q]:imem[IM_OFF_Q] + sa]
+    visits = fmem[imem[IM_OFF_N]:imem[IM_OFF_N] + sa]
+    counted = fmem[LT.L_COUNTED] != 0.0
+    ri = _blocks(fmem, imem)[0]
+    dmode = int(fmem[LT.L_DELAYED_MODE])
+    if learning and dmode in (DELAYED_ONCE, DELAYED_TARGET):
+        apply_delayed_once(q, imem[oh:oh + n_field * hs].reshape(n_field, hs), hs,
+                           ri[:n_field, LT.RI_HEAD], ri[:n_field, LT.RI_COUNT], n_field,
+                           float(js), fmem[LT.L_D], fmem[LT.L_ALPHA],
+                           dmode == DELAYED_TARGET)
+    for i in range(n_field):
+        if learning:
+            if dmode in (DELAYED_PER_ROBOT, DELAYED_PER_ROBOT_TARGET):
+                apply_delayed(q, imem[oh + i * hs:oh + (i + 1) * hs], hs,
+                              ri[i, LT.RI_HEAD], ri[i, LT.RI_COUNT], float(js),
+                              fmem[LT.L_D], fmem[LT.L_ALPHA],
+                              dmode == DELAYED_PER_ROBOT_TARGET)
+            elif dmode == DELAYED_TERMINAL and ri[i, LT.RI_PENDING] != 0:
+                QL.watkins_terminal_listed(
+                    q, fmem[oe + i * sa:oe + (i + 1) * sa],
+                    imem[oa + i * (sa + 1):oa + (i + 1) * (sa + 1)], ri[i, LT.RI_STATE],
+                    ri[i, LT.RI_ACTION], js * fmem[LT.L_D], fmem[LT.L_ALPHA],
+                    fmem[LT.L_REPLACING] != 0.0, N_ACT, visits, counted)
+            imem[IM_GOAL_REWARDS] += 1
+            QL.clear_listed(fmem[oe + i * sa:oe + (i + 1) * sa],
+                            imem[oa + i * (sa + 1):oa + (i + 1) * (sa + 1)])
+        ri[i, LT.RI_COUNT] = 0
+        ri[i, LT.RI_HEAD] = 0
+        ri[i, LT.RI_PENDING] = 0
+
+
+@njit(cache=True)
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     n = stop - first
@@ -175,31 +216,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
     n_field = n - 1
 
     if js != 0:
-        dmode = int(fmem[LT.L_DELAYED_MODE])
-        if learning and dmode in (DELAYED_ONCE, DELAYED_TARGET):
-            apply_delayed_once(q, imem[oh:oh + n_field * hs].reshape(n_field, hs), hs,
-                               ri[:n_field, LT.RI_HEAD], ri[:n_field, LT.RI_COUNT], n_field,
-                               float(js), fmem[LT.L_D], fmem[LT.L_ALPHA],
-                               dmode == DELAYED_TARGET)
-        for i in range(n_field):
-            if learning:
-                if dmode in (DELAYED_PER_ROBOT, DELAYED_PER_ROBOT_TARGET):
-                    apply_delayed(q, imem[oh + i * hs:oh + (i + 1) * hs], hs,
-                                  ri[i, LT.RI_HEAD], ri[i, LT.RI_COUNT], float(js),
-                                  fmem[LT.L_D], fmem[LT.L_ALPHA],
-                                  dmode == DELAYED_PER_ROBOT_TARGET)
-                elif dmode == DELAYED_TERMINAL and ri[i, LT.RI_PENDING] != 0:
-                    QL.watkins_terminal_listed(
-                        q, fmem[oe + i * sa:oe + (i + 1) * sa],
-                        imem[oa + i * (sa + 1):oa + (i + 1) * (sa + 1)], ri[i, LT.RI_STATE],
-                        ri[i, LT.RI_ACTION], js * fmem[LT.L_D], fmem[LT.L_ALPHA],
-                        fmem[LT.L_REPLACING] != 0.0, N_ACT, visits, counted)
-                imem[IM_GOAL_REWARDS] += 1
-                QL.clear_listed(fmem[oe + i * sa:oe + (i + 1) * sa],
-                                imem[oa + i * (sa + 1):oa + (i + 1) * (sa + 1)])
-            ri[i, LT.RI_COUNT] = 0
-            ri[i, LT.RI_HEAD] = 0
-            ri[i, LT.RI_PENDING] = 0
+        _goal_rewards(fmem, imem, js, n_field, learning)
 
     eps = -1.0  # the exploration rate, computed at the tick's first decision (a pow)
 
