@@ -794,6 +794,10 @@ def aim_point(fmem, n_o, bx, by, L, GW):
     return best_y
 
 
+#: aim_point as a call, for the rare kick of a robot that is not attacking
+_aim_point_called = njit(cache=True)(aim_point.py_func)
+
+
 @njit(cache=True)
 def shot_ok(fmem, n_o, bx, by, c, s, ay, L, GW):
     """Would a kick along the unit direction (c, s) from the ball score (unblocked,
@@ -989,7 +993,7 @@ def behave(st, ph, k, kl, n, n_o, s, role, point, bx, by, fmem, imem, L, W, GW):
         c *= s
         sn *= s
         if not engage:
-            ay = aim_point(fmem, n_o, bx, by, L, GW)
+            ay = _aim_point_called(fmem, n_o, bx, by, L, GW)
         kick = False
         if shot_ok(fmem, n_o, bx, by, c, sn, ay, L, GW):
             kick = True
