@@ -909,6 +909,16 @@ def behave(st, ph, k, kl, n, n_o, s, role, point, bx, by, fmem, imem, L, W, GW):
     ramp = fmem[F_PRM + RAMP]
     o = F_OBS + kl * OBS
     engage = False
+    # every role but the holding goalie ends in one shared step: the repulsions from the
+    # robots (gains mg, og) and walls added to its field, then the command (one copy of
+    # that code, not three)
+    fx = 0.0
+    fy = 0.0
+    mg = 0.0
+    og = 0.0
+    shared = False
+    sec_sphere = False  # a secondary attacker keeps off the ball
+    face = False  # a defender on its spot faces the ball
     if role == GOALIE:
         gdx = x - bx
         gdy = y - by
@@ -944,34 +954,19 @@ def behave(st, ph, k, kl, n, n_o, s, role, point, bx, by, fmem, imem, L, W, GW):
         else:
             tx, ty = defence_point(fmem, bx, by, L, W)
             fx, fy = _attract(tx - x, ty - y, ramp)
-            rx, ry = _robots(fmem, kl, n, n_o, x, y, fmem[F_PRM + MATE_GAIN],
-                             fmem[F_PRM + OPP_GAIN])
-            wx, wy = _walls(x, y, L, W, GW, cxx, cyy, crr, fmem)
-            fx += rx + wx
-            fy += ry + wy
-            _command(st, k, s, fx, fy, cur)
-            if (tx - x) ** 2 + (ty - y) ** 2 < ramp * ramp:  # on the spot: face the ball
-                st.commands[k, C_HEADING] = fast_atan2(s * (by - y), s * (bx - x))
+            mg = fmem[F_PRM + MATE_GAIN]
+            og = fmem[F_PRM + OPP_GAIN]
+            shared = True
+            face = (tx - x) ** 2 + (ty - y) ** 2 < ramp * ramp
     elif role == SECONDARY and _jammed(fmem, o, x, y, bx, by):
         engage = True
     elif role == SECONDARY:
         tx, ty = support_point(fmem, bx, by, 1.0 if point == 0 else -1.0, L, W)
         fx, fy = _attract(tx - x, ty - y, ramp)
-        rx, ry = _robots(fmem, kl, n, n_o, x, y, fmem[F_PRM + MATE_GAIN],
-                         fmem[F_PRM + OPP_GAIN])
-        wx, wy = _walls(x, y, L, W, GW, cxx, cyy, crr, fmem)
-        fx += rx + wx
-        fy += ry + wy
-        sb = fmem[F_PRM + SEC_BALL_SPHERE]
-        if sb > 0.0:
-            dx = x - bx
-            dy = y - by
-            d = math.sqrt(dx * dx + dy * dy)
-            if 0.0 < d < sb:
-                m = (sb - d) / sb / d
-                fx += m * dx
-                fy += m * dy
-        _command(st, k, s, fx, fy, cur)
+        mg = fmem[F_PRM + MATE_GAIN]
+        og = fmem[F_PRM + OPP_GAIN]
+        shared = True
+        sec_sphere = True
     else:
         engage = True
     ay = 0.0
@@ -982,11 +977,24 @@ def behave(st, ph, k, kl, n, n_o, s, role, point, bx, by, fmem, imem, L, W, GW):
         fx, fy = _approach(x, y, bx, by, ux, uy, fmem)
         og = fmem[F_PRM + ATT_OPP_GAIN]
         mg = fmem[F_PRM + MATE_GAIN] if role != GOALIE else 0.0
+        shared = True
+    if shared:
         rx, ry = _robots(fmem, kl, n, n_o, x, y, mg, og)
         wx, wy = _walls(x, y, L, W, GW, cxx, cyy, crr, fmem)
         fx += rx + wx
         fy += ry + wy
+        sb = fmem[F_PRM + SEC_BALL_SPHERE]
+        if sec_sphere and sb > 0.0:
+            dx = x - bx
+            dy = y - by
+            d = math.sqrt(dx * dx + dy * dy)
+            if 0.0 < d < sb:
+                m = (sb - d) / sb / d
+                fx += m * dx
+                fy += m * dy
         _command(st, k, s, fx, fy, cur)
+        if face:
+            st.commands[k, C_HEADING] = fast_atan2(s * (by - y), s * (bx - x))
     # kicks
     if can_kick(st, ph, k):
         sn, c = sincos(cur + fmem[F_PRM + KICK_NOISE_COMP])
