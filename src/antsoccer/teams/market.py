@@ -529,7 +529,7 @@ def fixed_roles(imem, kl, n):
             imem[b + B_POINT + j] = (j - 2) % 2
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def auction(fmem, imem, kl, n, n_o, bx, by, L, W, v_max, omega_max, dt):
     """Robot kl's allocation of every role from its view; updates its beliefs."""
     b = I_OBS + kl * OBSI
