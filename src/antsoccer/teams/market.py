@@ -733,7 +733,7 @@ def _dodge(fmem, n_o, bx, by, ux, uy, jammed):
 # -- shots ---------------------------------------------------------------------------------
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def aim_point(fmem, n_o, bx, by, L, GW):
     """y on their goal line of the centre of the widest gap of the mouth (shrunk by
     aim_margin) not hidden by an opponent, as seen from the ball (0 if none is free)."""
@@ -792,10 +792,6 @@ def aim_point(fmem, n_o, bx, by, L, GW):
     if best_w <= 0.0:
         return 0.0
     return best_y
-
-
-#: aim_point as a call, for the rare kick of a robot that is not attacking
-_aim_point_called = njit(cache=True)(aim_point.py_func)
 
 
 @njit(cache=True)
@@ -1001,7 +997,7 @@ def behave(st, ph, k, kl, n, n_o, s, role, point, bx, by, fmem, imem, L, W, GW):
         c *= s
         sn *= s
         if not engage:
-            ay = _aim_point_called(fmem, n_o, bx, by, L, GW)
+            ay = aim_point(fmem, n_o, bx, by, L, GW)
         kick = False
         if shot_ok(fmem, n_o, bx, by, c, sn, ay, L, GW):
             kick = True
