@@ -527,7 +527,7 @@ def team_centres(st, ph, side, fmem):
         pairs[_CY, i] = m * pairs[OS, i]
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def mate_centres(st, ph, k, rows, fmem):
     """:func:`centres` (k, teammates) read from :func:`team_centres`' arrays: the same
     rows, the same range rule and order, none on the first control call."""
@@ -550,7 +550,7 @@ def mate_centres(st, ph, k, rows, fmem):
     return n
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def decide_one(st, ph, k, west, mates, opps, fmem, imem, shared):
     """(heading, speed, kick) of robot k (teammates from :func:`team_centres`' arrays if
     ``shared``, else sensed here).
