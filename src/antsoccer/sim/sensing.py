@@ -379,7 +379,7 @@ def pair_index(n, a, b):
     return a * (n - 1) + b - (1 if b > a else 0)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def team_surfaces(st, ph, side, pairs):
     """:func:`surface_vector` (a, b) for every ordered pair of the side's robots, side by
     side: the same doubles (vec of the offset, setr to its length less R (0 inside R),
