@@ -24,23 +24,38 @@ the current code; the loops replay them as ``antsoccer bench --breakdown`` does,
 load included, and count the ticks whose result differs from the game's (0 for both: the
 timed code is exact).  ``--control`` times the current file against a second copy of
 itself (the noise floor).
+
+Everything is compiled in this process, into a private numba cache (``--shared-cache``
+uses numba's usual one, to save the compiling): a function loaded from numba's cache is
+object code that the functions compiled after it call but cannot inline, so a copy
+compiled here, whose helpers are compiled here too, would be timed against current code
+whose helpers came from the cache.  (With the shared cache, a control of
+``sim/sensing.py`` timed through BrianTeam read 1.44: the copy that much faster.)
 """
 
 from __future__ import annotations
 
-import argparse
-import importlib
-import importlib.util
-import statistics
+import os
 import sys
-import time
-from pathlib import Path
+import tempfile
 
-import numpy as np
-from numba import njit
+if __name__ == "__main__" and "--shared-cache" not in sys.argv:
+    # before numba is imported: it reads the variable once
+    os.environ["NUMBA_CACHE_DIR"] = tempfile.mkdtemp(prefix="antsoccer-ab-")
 
-from antsoccer import breakdown as B
-from antsoccer.breakdown import differing_robots, load_state
+import argparse  # noqa: E402
+import importlib  # noqa: E402
+import importlib.util  # noqa: E402
+import shutil  # noqa: E402
+import statistics  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+from numba import njit  # noqa: E402
+
+from antsoccer import breakdown as B  # noqa: E402
+from antsoccer.breakdown import differing_robots, load_state  # noqa: E402
 
 
 def load_copy(path: Path, module: str, via: tuple[str, ...] = ()):
@@ -248,6 +263,8 @@ def main(argv=None) -> int:
                          "module)")
     ap.add_argument("--control", action="store_true",
                     help="time the current file against a second copy of itself")
+    ap.add_argument("--shared-cache", action="store_true",
+                    help="use numba's usual cache (faster to start; uneven with --via)")
     a = ap.parse_args(argv)
     module = module_of(a.old_file)
     via = tuple(v for v in a.via.split(",") if v)
@@ -282,4 +299,9 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        status = main()
+    finally:
+        if "--shared-cache" not in sys.argv:
+            shutil.rmtree(os.environ["NUMBA_CACHE_DIR"], ignore_errors=True)
+    sys.exit(status)
