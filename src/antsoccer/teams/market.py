@@ -529,8 +529,10 @@ def fixed_roles(imem, kl, n):
             imem[b + B_POINT + j] = (j - 2) % 2
 
 
-@njit(cache=True)  # a call: it runs once a tick (the other robots reuse it), and inlined
-def auction(fmem, imem, kl, n, n_o, bx, by, L, W, v_max, omega_max, dt):  # it was slower
+# a call, not inlined: it runs once a tick (the other robots reuse it); inlined, the
+# robots' loop was slower (README, "Speed")
+@njit(cache=True)
+def auction(fmem, imem, kl, n, n_o, bx, by, L, W, v_max, omega_max, dt):
     """Robot kl's allocation of every role from its view; updates its beliefs."""
     b = I_OBS + kl * OBSI
     o = F_OBS + kl * OBS
