@@ -70,11 +70,10 @@ def test_profile_compiled_annotates_the_hottest_instruction():
     assert "+00000 100.0 %" in out.stdout
 
 
-def _ab_inprocess(old_file: Path, *more: str):
-    """The tool on one GoToBall game; numba's usual cache unless ``--private`` is given
-    (the tool's default, which compiles everything afresh: slower to start)."""
-    cache = [] if "--private" in more else ["--shared-cache"]
-    more = tuple(m for m in more if m != "--private")
+def _ab_inprocess(old_file: Path, *more: str, private: bool = False):
+    """The tool on one GoToBall game; numba's usual cache unless `private` (the tool's
+    default, which compiles everything afresh: slower to start)."""
+    cache = [] if private else ["--shared-cache"]
     return subprocess.run([sys.executable, str(TOOLS / "ab_inprocess.py"), str(old_file),
                            "--case", "gotoball:gotoball", "--games", "1", "--pairs", "4",
                            "--reps", "1", *cache, *more], capture_output=True, text=True,
@@ -116,7 +115,7 @@ def test_ab_inprocess_times_whole_games_through_a_copy_of_the_game_loop(tmp_path
             (short, src.replace(loop, loop.replace("ph.n_ticks", "ph.n_ticks - 10"), 1))):
         path.parent.mkdir(parents=True)
         path.write_text(text)
-    out = _ab_inprocess(old, "--private")
+    out = _ab_inprocess(old, private=True)
     assert out.returncode == 0, out.stderr
     assert "gotoball:gotoball, whole games: 1 games; differing from the game: old 0, new 0" \
         in out.stdout

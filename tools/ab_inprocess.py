@@ -16,10 +16,9 @@ A team module (``antsoccer/teams/*.py``; its ``decide`` is timed for ``--side``)
 physics (``antsoccer/sim/physics.py``; ``physics_step``) or the game loop
 (``antsoccer/match.py``: whole games, ``game_loop``, from a fresh set-up each, which is not
 timed; both copies compiled afresh in this process, alike); a helper module with
-``--via``,
-the modules that import it down to the team's, which are executed afresh against the old
-copy (``--via antsoccer.teams.learner_tick,antsoccer.teams.braitenberg`` for
-``behaviors/actions.py``).  The ticks are those of ``--games`` recorded games played by
+``--via``, the modules that import it down to the team's, which are executed afresh
+against the old copy (``--via antsoccer.teams.learner_tick,antsoccer.teams.braitenberg``
+for ``behaviors/actions.py``).  The ticks are those of ``--games`` recorded games played by
 the current code; the loops replay them as ``antsoccer bench --breakdown`` does, state
 load included, and count the ticks whose result differs from the game's (0 for both: the
 timed code is exact).  ``--control`` times the current file against a second copy of
@@ -39,9 +38,12 @@ import os
 import sys
 import tempfile
 
-if __name__ == "__main__" and "--shared-cache" not in sys.argv:
-    # before numba is imported: it reads the variable once
-    os.environ["NUMBA_CACHE_DIR"] = tempfile.mkdtemp(prefix="antsoccer-ab-")
+#: this run's own numba cache (None: numba's usual one), set before numba is imported (it
+#: reads the variable once)
+PRIVATE_CACHE = (tempfile.mkdtemp(prefix="antsoccer-ab-")
+                 if __name__ == "__main__" and "--shared-cache" not in sys.argv else None)
+if PRIVATE_CACHE:
+    os.environ["NUMBA_CACHE_DIR"] = PRIVATE_CACHE
 
 import argparse  # noqa: E402
 import importlib  # noqa: E402
@@ -280,16 +282,15 @@ def main(argv=None) -> int:
     if games:  # both compiled here, alike
         old = GameTimed(old_mod, west, east, range(a.games))
         new = GameTimed(load_copy(current, module, via), west, east, range(a.games))
-        part, load = "whole games", ""
+        part, what, load = "whole games", f"{a.games} games", ""
     else:
         tapes = [B.record(west, east, seed) for seed in range(a.games)]
         old = Timed(old_mod, tapes, a.side, physics)
         new = Timed(importlib.import_module(timed), tapes, a.side, physics)
         part = "physics" if physics else f"{timed.rsplit('.', 1)[1]} ({'WE'[a.side]})"
-        load = " (state load included)"
+        what, load = f"{sum(t.n for t in tapes)} ticks", " (state load included)"
     bad = {"old": old.run(1, check=True)[1], "new": new.run(1, check=True)[1]}
     r = compare(old, new, a.pairs, a.reps)
-    what = f"{a.games} games" if games else f"{sum(t.n for t in tapes)} ticks"
     print(f"{a.case}, {part}: {what}; differing from the game: "
           f"old {bad['old']}, new {bad['new']}")
     print(f"  us per tick{load}: old {r['old_us']:.3f}, new {r['new_us']:.3f}"
@@ -302,6 +303,6 @@ if __name__ == "__main__":
     try:
         status = main()
     finally:
-        if "--shared-cache" not in sys.argv:
-            shutil.rmtree(os.environ["NUMBA_CACHE_DIR"], ignore_errors=True)
+        if PRIVATE_CACHE:
+            shutil.rmtree(PRIVATE_CACHE, ignore_errors=True)
     sys.exit(status)
