@@ -217,8 +217,10 @@ def fast_atan2(y, x):
 
 @njit(cache=True)
 def _q(x):
-    """x on the 2^-30 m grid (so equal-up-to-rounding views become equal)."""
-    return math.floor(x * GRID + 0.5) * IGRID
+    """x on the 2^-30 m grid (so equal-up-to-rounding views become equal).  np.floor
+    stays a float (math.floor makes an int, and the product a float again: two
+    conversions more, for the same double while |x| < 2^23 m)."""
+    return np.floor(x * GRID + 0.5) * IGRID
 
 
 @njit(cache=True)
