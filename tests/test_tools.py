@@ -42,6 +42,36 @@ def test_profile_compiled_demangles_numba_names():
     assert short_name("_PyEval_EvalFrameDefault") == "_PyEval_EvalFrameDefault"
 
 
+CACHE_IR = """
+define i32 @"_ZN9antsoccer5teams8dispatch21_decide_one_team_impl3oneB3v4c8t"(double %a) {
+entry:
+  %x = call double @_ZN9antsoccer3sim6fdlibm5atan2B3v60B52c8t(double %a, double %a)
+  %y = call double @llvm.sqrt.f64(double %x)
+  br label %next
+next:
+  %z = call double @_ZN9antsoccer3sim6fdlibm5atan2B3v73B52c8t(double %y, double %a)
+  ret i32 0
+}
+define i32 @other(double %a) {
+entry:
+  %w = call double @_ZN9antsoccer3sim6fdlibm6sincosB3v1E(double %a)
+  ret i32 0
+}
+"""
+
+
+def test_cache_inlining_counts_instructions_and_calls_of_the_kernel_alone():
+    """Labels are not instructions, intrinsics are not calls, two copies of atan2 (other
+    per-compile ids) are one callee, and a function without the name part is left out."""
+    sys.path.insert(0, str(TOOLS))
+    try:
+        from cache_inlining import _ir_summary
+    finally:
+        sys.path.remove(str(TOOLS))
+    (summary,) = _ir_summary(CACHE_IR, "_decide_one_team_impl").values()
+    assert summary == {"instructions": 5, "calls": {"antsoccer.sim.fdlibm.atan2": 2}}
+
+
 ANNOTATE = """
 import sys
 sys.path.insert(0, sys.argv[1])

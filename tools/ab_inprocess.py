@@ -25,11 +25,12 @@ timed code is exact).  ``--control`` times the current file against a second cop
 itself (the noise floor).
 
 Everything is compiled in this process, into a private numba cache (``--shared-cache``
-uses numba's usual one, to save the compiling): a function loaded from numba's cache is
-object code that the functions compiled after it call but cannot inline, so a copy
-compiled here, whose helpers are compiled here too, would be timed against current code
-whose helpers came from the cache.  (With the shared cache, a control of
-``sim/sensing.py`` timed through BrianTeam read 1.44: the copy that much faster.)
+uses numba's usual one, to save the compiling), so that both sides are compiled alike.
+(numba caches the bitcode that later code inlines, so the shared cache gives the same
+code: ``tools/cache_inlining.py``; a control of ``sim/sensing.py`` through BrianTeam read
+1.003 with it and 1.003 without.)  Both sides run in turns in one process: on this
+project's machine the same compiled code runs about 1.5 times slower in some processes
+than in others (README, "Speed"), which timing both in one process cancels.
 """
 
 from __future__ import annotations
@@ -266,7 +267,7 @@ def main(argv=None) -> int:
     ap.add_argument("--control", action="store_true",
                     help="time the current file against a second copy of itself")
     ap.add_argument("--shared-cache", action="store_true",
-                    help="use numba's usual cache (faster to start; uneven with --via)")
+                    help="use numba's usual cache (faster to start)")
     a = ap.parse_args(argv)
     module = module_of(a.old_file)
     via = tuple(v for v in a.via.split(",") if v)
