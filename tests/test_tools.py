@@ -188,3 +188,16 @@ def test_ab_inprocess_times_a_helper_modules_copy_through_its_team(tmp_path):
     out = _ab_inprocess(off, "--via", "antsoccer.teams.gotoball")
     assert out.returncode == 1, out.stderr
     assert "gotoball (W): 2401 ticks; differing from the game: old 12005, new 0" in out.stdout
+
+
+def test_game_digest_is_the_games_and_nothing_else():
+    """The same games give the same digest; another game (one more seed) another."""
+    sys.path.insert(0, str(TOOLS))
+    try:
+        from game_digest import digest
+    finally:
+        sys.path.remove(str(TOOLS))
+    pairs = [("gotoball", "gotoball")]
+    one = digest(pairs, 1)
+    assert len(one) == 64 and digest(pairs, 1) == one
+    assert digest(pairs, 2) != one

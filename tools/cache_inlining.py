@@ -22,7 +22,9 @@ cache holds) mean the order did not change what was inlined::
 Each order also reports its decision's thread-CPU time (µs per team-tick, best of
 ``--repeats``), and then each cache's kernel is loaded in ``--loads`` more processes in
 turns (``--pin``: each pinned to one processor, the processors in turn), to tell a
-difference of the code's from one of the processor's.
+difference in the code from one between processes (on this project's machine the same
+kernel runs at full speed in most processes and about 1.5 times slower in some: README,
+"Not the cache").
 """
 
 from __future__ import annotations
