@@ -28,9 +28,9 @@ Everything is compiled in this process, into a private numba cache (``--shared-c
 uses numba's usual one, to save the compiling), so that both sides are compiled alike.
 (numba caches the bitcode that later code inlines, so the shared cache gives the same
 code: ``tools/cache_inlining.py``; a control of ``sim/sensing.py`` through BrianTeam read
-1.003 with it and 1.003 without.)  Both sides run in turns in one process: on this
-project's machine the same compiled code runs about 1.5 times slower in some processes
-than in others (README, "Speed"), which timing both in one process cancels.
+1.003 with it and 1.003 without.)  Both sides run in turns milliseconds apart: on this
+project's machine the same compiled code runs at full speed or about 1.5 times slower
+from one second to the next (README, "Not the cache"), which hits both sides alike.
 """
 
 from __future__ import annotations

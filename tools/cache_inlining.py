@@ -22,9 +22,10 @@ cache holds) mean the order did not change what was inlined::
 Each order also reports its decision's thread-CPU time (µs per team-tick, best of
 ``--repeats``), and then each cache's kernel is loaded in ``--loads`` more processes in
 turns (``--pin``: each pinned to one processor, the processors in turn), to tell a
-difference in the code from one between processes (on this project's machine the same
-kernel runs at full speed in most processes and about 1.5 times slower in some: README,
-"Not the cache").
+difference in the code from one between processes.  ``--watch SECONDS`` times the
+kernel in one process every half second instead: on this project's machine the same
+code, in the same process on the same processor, runs at full speed or about 1.5 times
+slower for seconds at a time (README, "Not the cache").
 """
 
 from __future__ import annotations
@@ -90,6 +91,35 @@ def child(case: str, side: int, repeats: int) -> dict:
             "ir": _ir_summary(linked, "_decide_one_team_impl")}
 
 
+def watch(case: str, side: int, seconds: float) -> int:
+    """In this process: time the decision kernel (best of 5 replays) every half second for
+    `seconds` and print each reading with the processor it ran on; a speed that changes
+    within one process, on one processor, is the machine's, not the code's."""
+    import ctypes
+    import time
+
+    from antsoccer import breakdown as B
+
+    cpu_of = getattr(ctypes.CDLL(None), "sched_getcpu", lambda: -1)
+    tape = B.record(*case.split(":"), 0)
+    readings = []
+    end = time.time() + seconds
+    while time.time() < end:
+        best = float("inf")
+        for _ in range(5):
+            t0 = time.thread_time()
+            B.run_decisions(tape, side)
+            best = min(best, time.thread_time() - t0)
+        readings.append((1e6 * best / tape.n, cpu_of()))
+        time.sleep(0.5)
+    least = min(us for us, _ in readings)
+    print(" ".join(f"{us:.2f}@{cpu}" for us, cpu in readings))
+    slow = sum(us > 1.3 * least for us, _ in readings)
+    print(f"{len(readings)} readings (us per team-tick @ processor), least {least:.2f}; "
+          f"{slow} over 1.3 x the least")
+    return 0
+
+
 def _run(cache: str, argv: list[str], cpu: int | None = None) -> str:
     """This script in a new process with numba's cache at `cache` (pinned to `cpu`)."""
     env = dict(os.environ, NUMBA_CACHE_DIR=cache)
@@ -110,6 +140,8 @@ def main(argv=None) -> int:
                     help="processes per cache that load its kernel, in turns, for timing")
     ap.add_argument("--pin", action="store_true",
                     help="pin each loading process to one processor, the processors in turn")
+    ap.add_argument("--watch", type=float, default=0.0, metavar="SECONDS",
+                    help="instead: time the kernel in this process every half second")
     ap.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--play", default="", help=argparse.SUPPRESS)
     a = ap.parse_args(argv)
@@ -119,6 +151,8 @@ def main(argv=None) -> int:
         west, east = a.play.split(":")
         play_game(west, east, seed=0)
         return 0
+    if a.watch:
+        return watch(a.case, a.side, a.watch)
     if a.child:
         print(json.dumps(child(a.case, a.side, a.repeats)))
         return 0
