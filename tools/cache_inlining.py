@@ -67,28 +67,34 @@ def _ir_summary(module_ir: str, name_part: str) -> dict:
             for s, v in out.items()}
 
 
-def child(case: str, side: int, repeats: int) -> dict:
-    """In this process: record one game of `case`, compile (or load) the decision kernel
-    of team `side`, time it and summarise its IR."""
+def _best_us(tape, side: int, repeats: int) -> float:
+    """Least thread-CPU time of `repeats` replays of the tape's decisions, us per tick."""
     import time
 
     from antsoccer import breakdown as B
 
-    west, east = case.split(":")
-    tape = B.record(west, east, 0)
-    assert B.verify_decisions(tape, side) == 0
     best = float("inf")
     for _ in range(repeats):
         t0 = time.thread_time()
         B.run_decisions(tape, side)
         best = min(best, time.thread_time() - t0)
+    return 1e6 * best / tape.n
+
+
+def child(case: str, side: int, repeats: int) -> dict:
+    """In this process: record one game of `case`, compile (or load) the decision kernel
+    of team `side`, time it and summarise its IR."""
+    from antsoccer import breakdown as B
+
+    tape = B.record(*case.split(":"), 0)
+    assert B.verify_decisions(tape, side) == 0
+    us = _best_us(tape, side, repeats)
     (cres,) = [c for c in B.decide_kernel.overloads.values()
                if c.signature.args[2].literal_value == tape.game._team_id(side)]
     # the module other code links and inlines from: a cached library holds only it (and
     # object code), a fresh one makes it from its optimised module
     linked = str(cres.library._get_module_for_linking())
-    return {"us_per_team_tick": 1e6 * best / tape.n,
-            "ir": _ir_summary(linked, "_decide_one_team_impl")}
+    return {"us_per_team_tick": us, "ir": _ir_summary(linked, "_decide_one_team_impl")}
 
 
 def watch(case: str, side: int, seconds: float) -> int:
@@ -105,12 +111,7 @@ def watch(case: str, side: int, seconds: float) -> int:
     readings = []
     end = time.time() + seconds
     while time.time() < end:
-        best = float("inf")
-        for _ in range(5):
-            t0 = time.thread_time()
-            B.run_decisions(tape, side)
-            best = min(best, time.thread_time() - t0)
-        readings.append((1e6 * best / tape.n, cpu_of()))
+        readings.append((_best_us(tape, side, 5), cpu_of()))
         time.sleep(0.5)
     least = min(us for us, _ in readings)
     print(" ".join(f"{us:.2f}@{cpu}" for us, cpu in readings))
@@ -173,7 +174,7 @@ def main(argv=None) -> int:
         for i in range(a.loads):
             cpu = cpus[i % len(cpus)]
             for order, cache in (("fresh", fresh), ("helpers-cached", helpers)):
-                where = order if cpu is None else f"{order}, CPU {cpu}"
+                where = f"{order} cache" + ("" if cpu is None else f" on CPU {cpu}")
                 us = json.loads(_run(cache, me, cpu))["us_per_team_tick"]
                 loads.setdefault(where, []).append(us)
     finally:
@@ -188,7 +189,7 @@ def main(argv=None) -> int:
             print(f"  {order:15s} {s['instructions']:6d} instructions; calls: {calls}; "
                   f"{r['us_per_team_tick']:.2f} us per team-tick")
     for where, times in loads.items():
-        print(f"  loaded from the {where} cache, {len(times)} processes: "
+        print(f"  loaded from the {where}, {len(times)} processes: "
               + ", ".join(f"{t:.2f}" for t in times) + " us per team-tick")
     print("  the same code in every order" if len(shapes) == 1
           else "  the code differs between orders")
