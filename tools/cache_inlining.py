@@ -68,17 +68,11 @@ def _ir_summary(module_ir: str, name_part: str) -> dict:
 
 
 def _best_us(tape, side: int, repeats: int) -> float:
-    """Least thread-CPU time of `repeats` replays of the tape's decisions, us per tick."""
-    import time
-
+    """Least thread-CPU time of `repeats` replays of the tape's decisions, us per tick
+    (the breakdown's own measure)."""
     from antsoccer import breakdown as B
 
-    best = float("inf")
-    for _ in range(repeats):
-        t0 = time.thread_time()
-        B.run_decisions(tape, side)
-        best = min(best, time.thread_time() - t0)
-    return 1e6 * best / tape.n
+    return B._best_us_per_tick(lambda t: B.run_decisions(t, side), tape, repeats)
 
 
 def child(case: str, side: int, repeats: int) -> dict:
