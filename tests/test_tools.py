@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib
 import shutil
 import subprocess
 import sys
@@ -10,6 +11,15 @@ from pathlib import Path
 import pytest
 
 TOOLS = Path(__file__).resolve().parents[1] / "tools"
+
+
+def _tool(name: str):
+    """The module tools/NAME.py (tools/ is on the path only while it is imported)."""
+    sys.path.insert(0, str(TOOLS))
+    try:
+        return importlib.import_module(name)
+    finally:
+        sys.path.remove(str(TOOLS))
 
 
 def test_trig_census_counts_every_call_of_a_known_game():
@@ -31,11 +41,7 @@ def test_trig_census_counts_every_call_of_a_known_game():
 
 
 def test_profile_compiled_demangles_numba_names():
-    sys.path.insert(0, str(TOOLS))
-    try:
-        from profile_compiled import short_name
-    finally:
-        sys.path.remove(str(TOOLS))
+    short_name = _tool("profile_compiled").short_name
     mangled = "_ZN9antsoccer5teams6market6decideB4v284B36c8tJTIeFIjxB2IKSgI4Crv_3dE238World"
     assert short_name(mangled) == "antsoccer.teams.market.decide"
     assert short_name("_ZN9antsoccer3sim6fdlibm6sincosB4v135Ed") == "antsoccer.sim.fdlibm.sincos"
@@ -63,12 +69,7 @@ entry:
 def test_cache_inlining_counts_instructions_and_calls_of_the_kernel_alone():
     """Labels are not instructions, intrinsics are not calls, two copies of atan2 (other
     per-compile ids) are one callee, and a function without the name part is left out."""
-    sys.path.insert(0, str(TOOLS))
-    try:
-        from cache_inlining import _ir_summary
-    finally:
-        sys.path.remove(str(TOOLS))
-    (summary,) = _ir_summary(CACHE_IR, "_decide_one_team_impl").values()
+    (summary,) = _tool("cache_inlining")._ir_summary(CACHE_IR, "_decide_one_team_impl").values()
     assert summary == {"instructions": 5, "calls": {"antsoccer.sim.fdlibm.atan2": 2}}
 
 
@@ -192,11 +193,7 @@ def test_ab_inprocess_times_a_helper_modules_copy_through_its_team(tmp_path):
 
 def test_game_digest_is_the_games_and_nothing_else():
     """The same games give the same digest; another game (one more seed) another."""
-    sys.path.insert(0, str(TOOLS))
-    try:
-        from game_digest import digest
-    finally:
-        sys.path.remove(str(TOOLS))
+    digest = _tool("game_digest").digest
     pairs = [("gotoball", "gotoball")]
     one = digest(pairs, 1)
     assert len(one) == 64 and digest(pairs, 1) == one
