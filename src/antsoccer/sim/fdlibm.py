@@ -1,4 +1,5 @@
-"""fdlibm's ``sin``, ``cos``, ``atan`` and ``atan2``, bit for bit (``java.lang.StrictMath``).
+"""fdlibm's ``sin``, ``cos``, ``atan``, ``atan2``, ``asin`` and ``acos``, bit for bit
+(``java.lang.StrictMath``).
 
 Why: bit-exact replays of TeamBots games need fdlibm.  TeamBots is Java, and Java's
 ``StrictMath`` is defined as fdlibm (Sun's freely distributable math library).  The C
@@ -8,7 +9,8 @@ such bit is enough for a replayed game to part ways with the recording after a f
 ticks.
 
 This is a port of the fdlibm 5.3 algorithms (``__ieee754_rem_pio2``, ``__kernel_rem_pio2``,
-``__kernel_sin``, ``__kernel_cos``, ``atan``, ``__ieee754_atan2``): the same constants and
+``__kernel_sin``, ``__kernel_cos``, ``atan``, ``__ieee754_atan2``, ``__ieee754_asin``,
+``__ieee754_acos``): the same constants and
 plain IEEE double arithmetic in the same operation order (no fastmath, no fused multiply-add;
 numba does not contract ``a*b + c`` unless asked to).  In a few places a chain of branches is
 replaced by a table or a select that computes exactly the same double (each is explained
@@ -36,7 +38,7 @@ from llvmlite import ir
 from numba import types
 from numba.extending import intrinsic, lower_builtin, overload, register_jitable, type_callable
 
-__all__ = ["atan", "atan2", "cos", "sin"]
+__all__ = ["acos", "asin", "atan", "atan2", "cos", "sin"]
 
 # ---------------------------------------------------------------------------------------
 # Word access.  In Python: struct.  In numba: a bitcast intrinsic (no memory, no allocation).
@@ -289,6 +291,23 @@ _PI_O_4 = _from_bits(0x3FE921FB54442D18)  # 7.8539816339744827900e-01
 _PI_O_2 = _from_bits(0x3FF921FB54442D18)  # 1.5707963267948965580e+00
 _PI = _from_bits(0x400921FB54442D18)  # 3.1415926535897931160e+00
 _PI_LO = _from_bits(0x3CA1A62633145C07)  # 1.2246467991473531772e-16
+
+# asin and acos: pi/2 and pi/4 as hi + lo, and the rational approximation
+# asin(x) = x + x*x**2*R(x**2), R(z) = P(z)/Q(z) with P = z*(pS0 + ... + pS5 z**5) and
+# Q = 1 + qS1 z + ... + qS4 z**4 (fdlibm's e_asin.c / e_acos.c share them).
+_PIO2_HI = _from_bits(0x3FF921FB54442D18)  # 1.57079632679489655800e+00
+_PIO2_LO = _from_bits(0x3C91A62633145C07)  # 6.12323399573676603587e-17
+_PIO4_HI = _from_bits(0x3FE921FB54442D18)  # 7.85398163397448278999e-01
+_PS0 = _from_bits(0x3FC5555555555555)  # 1.66666666666666657415e-01
+_PS1 = _from_bits(0xBFD4D61203EB6F7D)  # -3.25565818622400915405e-01
+_PS2 = _from_bits(0x3FC9C1550E884455)  # 2.01212532134862925881e-01
+_PS3 = _from_bits(0xBFA48228B5688F3B)  # -4.00555345006794114027e-02
+_PS4 = _from_bits(0x3F49EFE07501B288)  # 7.91534994289814532176e-04
+_PS5 = _from_bits(0x3F023DE10DFDF709)  # 3.47933107596021167570e-05
+_QS1 = _from_bits(0xC0033A271C8A2D4B)  # -2.40339491173441421878e+00
+_QS2 = _from_bits(0x40002AE59C598AC8)  # 2.02094576023350569471e+00
+_QS3 = _from_bits(0xBFE6066C1B8D0159)  # -6.88283971605453293030e-01
+_QS4 = _from_bits(0x3FB3B8C5B12E9282)  # 7.70381505559019352791e-02
 
 # ---------------------------------------------------------------------------------------
 # Kernels
@@ -727,3 +746,74 @@ def atan2(y, x):
     if hx < 0:
         z = _PI - (z - _PI_LO)
     return -z if hy < 0 else z
+
+
+# ---------------------------------------------------------------------------------------
+# asin and acos
+# ---------------------------------------------------------------------------------------
+
+
+@register_jitable(error_model="numpy")  # Q(z) >= 0.6 on [0, 0.5]: never a zero divisor
+def _asin_ratio(z):
+    """fdlibm's ``p/q`` of asin and acos: P(z)/Q(z) for z = x**2 or (1 - |x|)/2 in [0, 0.5]."""
+    p = z * (_PS0 + z * (_PS1 + z * (_PS2 + z * (_PS3 + z * (_PS4 + z * _PS5)))))
+    q = 1.0 + z * (_QS1 + z * (_QS2 + z * (_QS3 + z * _QS4)))
+    return p / q
+
+
+@register_jitable(error_model="numpy")  # s + w > 0 below: no zero divisor
+def asin(x):
+    """``StrictMath.asin(x)``, rad in [-pi/2, pi/2]; NaN (no exception) for |x| > 1 or NaN."""
+    hx = _high_word(x)
+    ix = hx & 0x7FFFFFFF
+    if ix >= 0x3FF00000:  # |x| >= 1, or NaN
+        if ix == 0x3FF00000 and _low_word(x) == 0:  # |x| == 1: +-pi/2
+            return x * _PIO2_HI + x * _PIO2_LO
+        return math.nan  # fdlibm's (x - x) / (x - x)
+    if ix < 0x3FE00000:  # |x| < 0.5
+        if ix < 0x3E400000:  # |x| < 2**-27: asin(x) rounds to x (fdlibm's huge + x > one)
+            return x
+        return x + x * _asin_ratio(x * x)
+    # 0.5 <= |x| < 1: asin(|x|) = pi/2 - 2 asin(sqrt((1 - |x|)/2))
+    t = (1.0 - abs(x)) * 0.5
+    r = _asin_ratio(t)
+    s = math.sqrt(t)  # correctly rounded, as fdlibm's __ieee754_sqrt
+    if ix >= 0x3FEF3333:  # |x| > 0.975
+        t = _PIO2_HI - (2.0 * (s + s * r) - _PIO2_LO)
+    else:  # split s = w + c with w's low word cleared, and pi/2 = 2 * pi/4 for accuracy
+        w = _from_words(_high_word(s), 0)
+        c = (t - w * w) / (s + w)
+        p = 2.0 * s * r - (_PIO2_LO - 2.0 * c)
+        q = _PIO4_HI - 2.0 * w
+        t = _PIO4_HI - (p - q)
+    return t if hx > 0 else -t
+
+
+@register_jitable(error_model="numpy")  # s + df > 0 below: no zero divisor
+def acos(x):
+    """``StrictMath.acos(x)``, rad in [0, pi]; NaN (no exception) for |x| > 1 or NaN."""
+    hx = _high_word(x)
+    ix = hx & 0x7FFFFFFF
+    if ix >= 0x3FF00000:  # |x| >= 1, or NaN
+        if ix == 0x3FF00000 and _low_word(x) == 0:  # |x| == 1
+            if hx > 0:
+                return 0.0
+            return _PI + 2.0 * _PIO2_LO
+        return math.nan  # fdlibm's (x - x) / (x - x)
+    if ix < 0x3FE00000:  # |x| < 0.5
+        if ix <= 0x3C600000:  # |x| < 2**-57
+            return _PIO2_HI + _PIO2_LO
+        r = _asin_ratio(x * x)
+        return _PIO2_HI - (x - (_PIO2_LO - x * r))
+    if hx < 0:  # x <= -0.5
+        z = (1.0 + x) * 0.5
+        s = math.sqrt(z)
+        w = _asin_ratio(z) * s - _PIO2_LO
+        return _PI - 2.0 * (s + w)
+    # x >= 0.5
+    z = (1.0 - x) * 0.5
+    s = math.sqrt(z)
+    df = _from_words(_high_word(s), 0)
+    c = (z - df * df) / (s + df)
+    w = _asin_ratio(z) * s + c
+    return 2.0 * (df + w)

@@ -30,11 +30,8 @@ import numpy as np
 from numba import njit
 from numba.extending import register_jitable
 
-from antsoccer.sim.fdlibm import (
-    _from_bits,
-    _from_words,
-    _high_word,
-    _low_word,
+from antsoccer.sim.fdlibm import (  # acos: Java's Math.acos = fdlibm's, bit for bit
+    acos,
     atan2,
     cos,
     sin,
@@ -84,62 +81,7 @@ WIDE = 1.1 * PI / 2.0  # the near-obstacle half arc (99 degrees)
 POOL = 32  # obstacles per freeDirection call (at most opponents + teammates)
 LIST_CAP = 1024
 
-# ---------------------------------------------------------------------------------------
-# Java's Math.acos = StrictMath.acos = fdlibm's __ieee754_acos, bit for bit.
-# ---------------------------------------------------------------------------------------
-_PI = _from_bits(0x400921FB54442D18)
-_PIO2_HI = _from_bits(0x3FF921FB54442D18)
-_PIO2_LO = _from_bits(0x3C91A62633145C07)
-_PS0 = _from_bits(0x3FC5555555555555)
-_PS1 = _from_bits(0xBFD4D61203EB6F7D)
-_PS2 = _from_bits(0x3FC9C1550E884455)
-_PS3 = _from_bits(0xBFA48228B5688F3B)
-_PS4 = _from_bits(0x3F49EFE07501B288)
-_PS5 = _from_bits(0x3F023DE10DFDF709)
-_QS1 = _from_bits(0xC0033A271C8A2D4B)
-_QS2 = _from_bits(0x40002AE59C598AC8)
-_QS3 = _from_bits(0xBFE6066C1B8D0159)
-_QS4 = _from_bits(0x3FB3B8C5B12E9282)
 NAN = float("nan")
-
-
-@register_jitable
-def acos(x):
-    """fdlibm ``acos``: NaN (never an exception) for |x| > 1 and for NaN."""
-    hx = _high_word(x)
-    ix = hx & 0x7FFFFFFF
-    if ix >= 0x3FF00000:  # |x| >= 1, or NaN
-        if ix - 0x3FF00000 == 0 and _low_word(x) == 0:  # |x| == 1
-            if hx > 0:
-                return 0.0
-            return _PI + 2.0 * _PIO2_LO
-        return NAN
-    if ix < 0x3FE00000:  # |x| < 0.5
-        if ix <= 0x3C600000:  # |x| < 2**-57
-            return _PIO2_HI + _PIO2_LO
-        z = x * x
-        p = z * (_PS0 + z * (_PS1 + z * (_PS2 + z * (_PS3 + z * (_PS4 + z * _PS5)))))
-        q = 1.0 + z * (_QS1 + z * (_QS2 + z * (_QS3 + z * _QS4)))
-        r = p / q
-        return _PIO2_HI - (x - (_PIO2_LO - x * r))
-    if hx < 0:  # x < -0.5
-        z = (1.0 + x) * 0.5
-        p = z * (_PS0 + z * (_PS1 + z * (_PS2 + z * (_PS3 + z * (_PS4 + z * _PS5)))))
-        q = 1.0 + z * (_QS1 + z * (_QS2 + z * (_QS3 + z * _QS4)))
-        s = math.sqrt(z)
-        r = p / q
-        w = r * s - _PIO2_LO
-        return _PI - 2.0 * (s + w)
-    # x > 0.5
-    z = (1.0 - x) * 0.5
-    s = math.sqrt(z)
-    df = _from_words(_high_word(s), 0)
-    c = (z - df * df) / (s + df)
-    p = z * (_PS0 + z * (_PS1 + z * (_PS2 + z * (_PS3 + z * (_PS4 + z * _PS5)))))
-    q = 1.0 + z * (_QS1 + z * (_QS2 + z * (_QS3 + z * _QS4)))
-    r = p / q
-    w = r * s + c
-    return 2.0 * (df + w)
 
 
 @register_jitable
