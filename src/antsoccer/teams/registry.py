@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from antsoccer.errors import UnknownTeamError
-from antsoccer.teams import aik, braitenberg, dispatch, market, schema_demo
+from antsoccer.teams import aik, braitenberg, dispatch, kechze, market, schema_demo
 
 
 def no_memory(cfg, side: int, seed: int):
@@ -102,3 +102,9 @@ register(TeamSpec("braitenberg", "the paper's learning team: force-field actions
 register(TeamSpec("market", "MarketTeam: market-driven roles (attacker, defender, two "
                   "supporters, goalie) on GA-tuned force fields", dispatch.MARKET,
                   aliases=("marketteam",), make_memory=market.make_memory))
+register(TeamSpec("kechze", "Kechze: BrianTeam-style go-behind-the-ball, a goalie on a "
+                  "predicted ball, a goalie-blocker player 4", dispatch.KECHZE,
+                  make_memory=kechze.make_memory))
+register(TeamSpec("mattihetero", "MattiHetero: the closest go round the ball, goalie and "
+                  "wings by number, kicks when a shot evaluator likes the current heading",
+                  dispatch.MATTIHETERO))
