@@ -80,7 +80,7 @@ def _decide_one(st, ph, k, mates, opps):
 
 
 @njit(cache=True)
-def _behind_ball_t(bx, by, tgx, tgy, m):
+def behind_ball_t(bx, by, tgx, tgy, m):
     """(x, y, angle) of vadd(setr(vsub(vec(b), tg), m), b) for m > 0 (a spot m behind
     the ball on the line from their goal through it), with TeamBots' zero-length rule."""
     qx = bx - tgx
@@ -104,7 +104,7 @@ def heading_of(st, ph, k, mates):
     br = vlen(bx, by)
     tgx, tgy = ego_their_goal_xy(st, ph, k)
     if num == 3:
-        return _behind_ball_t(bx, by, tgx, tgy, R)[2] if br > 0.3 else atan2(by, bx)
+        return behind_ball_t(bx, by, tgx, tgy, R)[2] if br > 0.3 else atan2(by, bx)
     n_m = sense_side_offsets(st, ph, k, side_of(ph, k), mates)
     near, x, y = nearest_surface_within(mates, n_m, ph.robot_radius, 0.3)
     if near:  # sett(a, a.t + pi)[3] of a = vec(nearest)
@@ -113,12 +113,12 @@ def heading_of(st, ph, k, mates):
         if num == 0:  # setr(g, |g| / 2) keeps g's angle
             ogx, ogy = ego_our_goal_xy(st, ph, k)
             return atan2(ogy + by, ogx + bx)
-        x, y, t = _behind_ball_t(bx, by, tgx, tgy, R * 5)
+        x, y, t = behind_ball_t(bx, by, tgx, tgy, R * 5)
         if num == 1:
             return t
         return atan2(y + 0.7, x) if num == 2 else atan2(y - 0.7, x)
     if br > (0.1 if num == 0 else 0.3):
-        return _behind_ball_t(bx, by, tgx, tgy, R)[2]
+        return behind_ball_t(bx, by, tgx, tgy, R)[2]
     return atan2(by, bx)
 
 

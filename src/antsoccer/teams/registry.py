@@ -102,3 +102,11 @@ register(TeamSpec("braitenberg", "the paper's learning team: force-field actions
 register(TeamSpec("market", "MarketTeam: market-driven roles (attacker, defender, two "
                   "supporters, goalie) on GA-tuned force fields", dispatch.MARKET,
                   aliases=("marketteam",), make_memory=market.make_memory))
+register(TeamSpec("brispec", "BriSpec: BrianTeam with a goal-line goalie (player 0) and a "
+                  "centre-spot forward (player 1)", dispatch.BRISPEC))
+register(TeamSpec("cdteamhetero", "CDTeamHetero: BasicTeam plus a closest-to-ball test; the "
+                  "others on arcs round a point behind the own goal", dispatch.CDTEAMHETERO))
+register(TeamSpec("commteam", "CommTeam: BasicTeam plus a message demo (player 3 tells "
+                  "player 2 it can kick; nothing reads it)", dispatch.COMMTEAM))
+register(TeamSpec("sibheterog", "SibHeteroG: BasicTeam derivative: goal-line goalie, cherry "
+                  "picker, two wings, lead forward", dispatch.SIBHETEROG))
