@@ -24,6 +24,8 @@ from numba import njit
 
 from antsoccer.sim.fdlibm import atan2
 from antsoccer.sim.sensing import (
+    SENSE_SLACK,
+    approx_surface,
     can_kick,
     ego_ball_xy,
     ego_our_goal_xy,
@@ -31,7 +33,9 @@ from antsoccer.sim.sensing import (
     player_number,
     position,
     sense_side,
+    sense_side_offsets,
     side_of,
+    surface_from_offset,
     team_range,
 )
 from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED
@@ -54,6 +58,9 @@ BLOCKED = 2 * R  # 0.12 m
 STOP = 0.5 * R  # 0.03 m
 REPULSION = 0.10  # m, surface distance (non-strict)
 SENTINEL = 99999.0
+#: m: tests decided from trig-free surface lengths by more than this (4x the bound on
+#: their error, SENSE_SLACK) have the exact outcome; nearer ones are decided exactly
+MARGIN = 4 * SENSE_SLACK
 
 
 @njit(cache=True)
@@ -78,17 +85,13 @@ def sety_t(x, y, t):
     return r, (atan2(y, x) if r > 0.0 else t)
 
 
-@njit(cache=True, inline="always")
-def heading_and_speed(st, ph, k, mates, opps):
-    """(heading, speed) of robot k (rad, the stored angle of the chosen vector; 0..1)."""
-    num = player_number(ph, k)
-    px, py = position(st, k)
+@njit(cache=True)
+def sense_exact(st, ph, k, mates, opps):
+    """The sensed quantities the decision reads, from the full surface vectors, as the
+    original computes them: (closest, teammate repulsion, its heading, opponent
+    repulsion, its heading, goalie blocked).  The readable form of :func:`sense_fast`."""
     bx, by = ego_ball_xy(st, k)
     br = vlen(bx, by)
-    gox, goy = ego_our_goal_xy(st, ph, k)
-    gtx, gty = ego_their_goal_xy(st, ph, k)
-    direction = -1.0 if gtx < gox else 1.0
-    in_our_half = (bx + px) * direction < 0.0  # ballabs = ego + position
     side = side_of(ph, k)
     n_m = sense_side(st, ph, k, side, mates, False)
     n_o = sense_side(st, ph, k, 1 - side, opps, False)
@@ -109,6 +112,85 @@ def heading_and_speed(st, ph, k, mates, opps):
         if vlen(bx - mates[i, 0], by - mates[i, 1]) + R < br:
             closest = False
             break
+    rep_t = ct_r <= REPULSION
+    away_t = sett_t(atan2(mates[ct_i, 1], mates[ct_i, 0]) + PI) if rep_t else 0.0
+    rep_o = co_r <= REPULSION
+    away_o = sett_t(atan2(opps[co_i, 1], opps[co_i, 0]) + PI) if rep_o else 0.0
+    return closest, rep_t, away_t, rep_o, away_o, co_r <= BLOCKED
+
+
+@njit(cache=True)
+def _away(rows, i, R):
+    """sett(v, v.t + pi)'s angle of the exact surface vector v of row i (centre offsets)."""
+    x, y, _ = surface_from_offset(rows[i, 0], rows[i, 1], R)
+    return sett_t(atan2(y, x) + PI)
+
+
+@njit(cache=True, inline="always")
+def sense_fast(st, ph, k, mates, opps):
+    """(ok, ...) :func:`sense_exact`'s values from centre offsets, without trig: every
+    surface length is taken as max(d - R, 0), within SENSE_SLACK of the exact one, so a
+    test decided by more than MARGIN has the exact outcome.  ok is False (nothing
+    decided) when some test is within MARGIN of its threshold."""
+    bx, by = ego_ball_xy(st, k)
+    br = vlen(bx, by)
+    side = side_of(ph, k)
+    rs = ph.robot_radius
+    n_m = sense_side_offsets(st, ph, k, side, mates)
+    n_o = sense_side_offsets(st, ph, k, 1 - side, opps)
+    ct_a = SENTINEL  # exact when there is no teammate
+    ct_i = -1
+    for i in range(n_m):
+        a = max(mates[i, 2] - rs, 0.0)
+        if a < ct_a:
+            ct_a = a
+            ct_i = i
+    for i in range(n_m):  # a near tie for the closest teammate: the exact lengths decide
+        if i != ct_i and max(mates[i, 2] - rs, 0.0) <= ct_a + MARGIN:
+            return False, False, False, 0.0, False, 0.0, False
+    co_a = SENTINEL
+    co_i = -1
+    for i in range(n_o):
+        a = max(opps[i, 2] - rs, 0.0)
+        if a < ct_a - MARGIN:
+            co_a = a
+            co_i = i
+        elif a <= ct_a + MARGIN:
+            return False, False, False, 0.0, False, 0.0, False
+    closest = True
+    borderline = False
+    for i in range(n_m):
+        sx, sy = approx_surface(mates[i, 0], mates[i, 1], mates[i, 2], rs)
+        d = vlen(bx - sx, by - sy) + R
+        if d < br - MARGIN:
+            closest = False
+            break
+        if d <= br + MARGIN:
+            borderline = True
+    if closest and borderline:
+        return False, False, False, 0.0, False, 0.0, False
+    if (abs(ct_a - REPULSION) <= MARGIN or abs(co_a - REPULSION) <= MARGIN
+            or abs(co_a - BLOCKED) <= MARGIN):
+        return False, False, False, 0.0, False, 0.0, False
+    rep_t = ct_a <= REPULSION
+    away_t = _away(mates, ct_i, rs) if rep_t else 0.0
+    rep_o = co_a <= REPULSION
+    away_o = _away(opps, co_i, rs) if rep_o else 0.0
+    return True, closest, rep_t, away_t, rep_o, away_o, co_a <= BLOCKED
+
+
+@njit(cache=True, inline="always")
+def heading_and_speed(st, ph, k, closest, rep_t, away_t, rep_o, away_o, blocked):
+    """(heading, speed) of robot k (rad, the stored angle of the chosen vector; 0..1),
+    given what :func:`sense_exact` returns."""
+    num = player_number(ph, k)
+    px, py = position(st, k)
+    bx, by = ego_ball_xy(st, k)
+    br = vlen(bx, by)
+    gox, goy = ego_our_goal_xy(st, ph, k)
+    gtx, gty = ego_their_goal_xy(st, ph, k)
+    direction = -1.0 if gtx < gox else 1.0
+    in_our_half = (bx + px) * direction < 0.0  # ballabs = ego + position
 
     speed = 0.0
     t = 0.0  # result = (0, 0)
@@ -148,7 +230,7 @@ def heading_and_speed(st, ph, k, mates, opps):
         elif num == 1:
             arc = ARC_1
         else:
-            arc = ARC_0_BLOCKED if co_r <= BLOCKED else ARC_0
+            arc = ARC_0_BLOCKED if blocked else ARC_0
         x, y = bx - vcx, by - vcy  # vec(b) - vc
         rt = atan2(y, x) if vlen(x, y) > 0.0 else atan2(by, bx)
         sx, sy = setr_xy(rt, arc)
@@ -158,10 +240,10 @@ def heading_and_speed(st, ph, k, mates, opps):
         speed = 1.0 if r > STOP else 0.0
     # (players beyond 4, in teams of more than five, keep result (0, 0) and speed 0)
 
-    if ct_r <= REPULSION:  # away from the closest teammate: sett(ct.t + pi)
-        t = sett_t(atan2(mates[ct_i, 1], mates[ct_i, 0]) + PI)
-    if co_r <= REPULSION and num != 0:  # then from the "closest" opponent
-        t = sett_t(atan2(opps[co_i, 1], opps[co_i, 0]) + PI)
+    if rep_t:  # away from the closest teammate (all players)
+        t = away_t
+    if rep_o and num != 0:  # then from the "closest" opponent
+        t = away_o
     return t, speed
 
 
@@ -169,7 +251,10 @@ def heading_and_speed(st, ph, k, mates, opps):
 def decide(st, ph, side, fmem, imem, aux, mates, opps):
     first, stop = team_range(ph, side)
     for k in range(first, stop):
-        h, speed = heading_and_speed(st, ph, k, mates, opps)
+        ok, closest, rep_t, away_t, rep_o, away_o, blocked = sense_fast(st, ph, k, mates, opps)
+        if not ok:
+            closest, rep_t, away_t, rep_o, away_o, blocked = sense_exact(st, ph, k, mates, opps)
+        h, speed = heading_and_speed(st, ph, k, closest, rep_t, away_t, rep_o, away_o, blocked)
         st.commands[k, C_HEADING] = h
         st.commands[k, C_SPEED] = speed
         st.commands[k, C_KICK] = 1.0 if can_kick(st, ph, k) else 0.0
