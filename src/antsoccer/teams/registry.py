@@ -108,3 +108,11 @@ register(TeamSpec("kechze", "Kechze: BrianTeam-style go-behind-the-ball, a goali
 register(TeamSpec("mattihetero", "MattiHetero: the closest go round the ball, goalie and "
                   "wings by number, kicks when a shot evaluator likes the current heading",
                   dispatch.MATTIHETERO))
+register(TeamSpec("brispec", "BriSpec: BrianTeam with a goal-line goalie (player 0) and a "
+                  "centre-spot forward (player 1)", dispatch.BRISPEC))
+register(TeamSpec("cdteamhetero", "CDTeamHetero: BasicTeam plus a closest-to-ball test; the "
+                  "others on arcs round a point behind the own goal", dispatch.CDTEAMHETERO))
+register(TeamSpec("commteam", "CommTeam: BasicTeam plus a message demo (player 3 tells "
+                  "player 2 it can kick; nothing reads it)", dispatch.COMMTEAM))
+register(TeamSpec("sibheterog", "SibHeteroG: BasicTeam derivative: goal-line goalie, cherry "
+                  "picker, two wings, lead forward", dispatch.SIBHETEROG))
