@@ -140,7 +140,7 @@ def physics_loop(step):
                 load_state(st, t, robots, ball, ints, after, kicked, rng)
                 step(st, ph, spots)
                 if check and t + 1 < n:
-                    same = st.rng[0] == rng[t + 1]
+                    same = st.rng[0] == rng[t + 1, 0]
                     for k in range(st.robots.shape[0]):
                         for c in range(st.robots.shape[1]):
                             same = same and st.robots[k, c] == robots[t + 1, k, c]

@@ -40,7 +40,8 @@ def save_state(st, t, robots, ball, ints, commands, kicked, rng):
         ball[t, c] = st.ball[c]
     for c in range(st.ints.shape[0]):
         ints[t, c] = st.ints[c]
-    rng[t] = st.rng[0]
+    rng[t, 0] = st.rng[0]
+    rng[t, 1] = st.mrandom[0]
 
 
 @njit(cache=True)
@@ -56,7 +57,8 @@ def load_state(st, t, robots, ball, ints, commands, kicked, rng):
         st.ball[c] = ball[t, c]
     for c in range(st.ints.shape[0]):
         st.ints[c] = ints[t, c]
-    st.rng[0] = rng[t]
+    st.rng[0] = rng[t, 0]
+    st.mrandom[0] = rng[t, 1]
 
 
 @njit(cache=True, _nrt=False)
@@ -138,7 +140,7 @@ class GameTape:
     ints: np.ndarray  # int64[T, 8]
     before: np.ndarray  # float64[T, N, 3]: commands before the decisions
     kicked: np.ndarray  # int8[T, N]
-    rng: np.ndarray  # uint64[T]
+    rng: np.ndarray  # uint64[T, 2]: the ball's noise and the Math.random() streams
     after: np.ndarray  # float64[T, N, 3]: the decided commands
 
 
@@ -157,7 +159,7 @@ def record(west: str, east: str, seed: int, cfg: MatchConfig | None = None) -> G
     ints = np.zeros((T, 8), np.int64)
     before = np.zeros((T, N, 3))
     kicked = np.zeros((T, N), np.int8)
-    rng = np.zeros(T, np.uint64)
+    rng = np.zeros((T, 2), np.uint64)
     after = np.zeros((T, N, 3))
     (wf, wi), (ef, ei) = g.mems
     n = _record(st, ph, g.spots, g._team_id(0), g._team_id(1), wf, wi, ef, ei, g.aux,

@@ -205,7 +205,7 @@ class GameBatch:
         self.W = K.WorldBatch(
             robots=np.zeros((G, n, 9)), ball=np.zeros((G, 8)), ints=np.zeros((G, 8), np.int64),
             commands=np.zeros((G, n, 3)), kicked=np.zeros((G, n), np.int8),
-            rng=np.zeros((G, 1), np.uint64))
+            rng=np.zeros((G, 1), np.uint64), mrandom=np.zeros((G, 1), np.uint64))
         f0, i0 = self.opponent.make_memory(mc, self.other, 0)
         self.O = K.OpponentBatch(
             fmem=np.zeros((G, len(f0))), imem=np.zeros((G, len(i0)), np.int64),

@@ -115,6 +115,7 @@ class WorldBatch(NamedTuple):
     commands: np.ndarray
     kicked: np.ndarray
     rng: np.ndarray
+    mrandom: np.ndarray
 
 
 class OpponentBatch(NamedTuple):
@@ -146,7 +147,8 @@ class AgentBatch(NamedTuple):
 @njit(cache=True)
 def world_of(W, g):
     """Game g's WorldState (views into the stacked arrays)."""
-    return WorldState(W.robots[g], W.ball[g], W.ints[g], W.commands[g], W.kicked[g], W.rng[g])
+    return WorldState(W.robots[g], W.ball[g], W.ints[g], W.commands[g], W.kicked[g], W.rng[g],
+                      W.mrandom[g])
 
 
 # -- one game ---------------------------------------------------------------------------

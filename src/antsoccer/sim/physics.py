@@ -17,7 +17,7 @@ from numba import njit, types
 
 from antsoccer.sim.fdlibm import _compile_as_stack_array, atan2, sincos
 from antsoccer.sim.fdlibm_lanes import atan2_lanes, sincos_lanes
-from antsoccer.sim.jrandom import next_double, scramble_seed
+from antsoccer.sim.jrandom import next_double, scramble_seed, seed_math_random
 from antsoccer.sim.state import (
     BX,
     BY,
@@ -131,12 +131,19 @@ def reset_ball(st, ph):
 
 @njit(cache=True)
 def init_world(st, ph, spots, seed):
-    """Kick-off state of a new game, after the loader's zero-length step."""
+    """Kick-off state of a new game, after the loader's zero-length step.
+
+    Both random streams are seeded from the game's seed N: the ball's noise with N + 5,
+    the ``Math.random()`` stream with N, whose first draw the ball's construction takes
+    (:mod:`antsoccer.sim.jrandom`; the drawn angle itself is not kept: the ball's
+    stored angle stays ``_INITIAL_BALL_ANGLE``).
+    """
     st.ints[:] = 0
     st.ints[I_LAST_TOUCH] = -1
     st.commands[:] = 0.0
     st.kicked[:] = 0
     st.rng[0] = np.uint64(scramble_seed(seed + 5))
+    seed_math_random(st.mrandom, seed)
     b = st.ball
     b[:] = 0.0
     b[VT] = _INITIAL_BALL_ANGLE

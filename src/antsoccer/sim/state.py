@@ -42,6 +42,21 @@ class WorldState(NamedTuple):
     commands: float64[N, 3]  desired heading (rad), speed in [0, 1], kick (0/1)
     kicked:   int8[N]        1 where a robot's kick changed the ball this tick
     rng:      uint64[1]      java.util.Random state of the ball's noise stream
+                             (``new Random(seed + 5)``; one draw per push or kick)
+    mrandom:  uint64[1]      java.util.Random state of the game's ``Math.random()``
+                             stream (``new Random(seed)``), see below
+
+    ``mrandom`` is the one JVM-wide generator behind Java's ``Math.random()``, as the
+    ladder games were recorded (``shared/spec/ladder/README.md``, "The Math.random
+    stream"): :func:`~antsoccer.sim.physics.init_world` seeds it with the game's seed N
+    (the same N whose N + 5 seeds ``rng``) and takes its first ``nextDouble()`` for the
+    ball's construction; after that only teams draw from it, through
+    :func:`~antsoccer.sim.jrandom.math_random`, one ``nextDouble()`` per
+    ``Math.random()`` call, in control order (West robots 1st..5th listed, then East),
+    so both teams share it and an opponent's draws interleave with a team's own.  It is
+    part of the state so that the same seed gives the same game on every path (game
+    loops, recordings, environments, replays of original logs).  No physics reads it:
+    a game whose teams never draw plays exactly as it would without it.
     """
 
     robots: np.ndarray
@@ -50,6 +65,7 @@ class WorldState(NamedTuple):
     commands: np.ndarray
     kicked: np.ndarray
     rng: np.ndarray
+    mrandom: np.ndarray
 
     def copy(self) -> WorldState:
         return WorldState(*(a.copy() for a in self))
@@ -145,4 +161,5 @@ def empty_state(n_robots: int) -> WorldState:
         commands=np.zeros((n_robots, 3)),
         kicked=np.zeros(n_robots, np.int8),
         rng=np.zeros(1, np.uint64),
+        mrandom=np.zeros(1, np.uint64),
     )

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from antsoccer.errors import UnknownTeamError
-from antsoccer.teams import aik, braitenberg, dispatch, market, schema_demo
+from antsoccer.teams import aik, braitenberg, dispatch, dooghomog, market, schema_demo
 
 
 def no_memory(cfg, side: int, seed: int):
@@ -102,3 +102,9 @@ register(TeamSpec("braitenberg", "the paper's learning team: force-field actions
 register(TeamSpec("market", "MarketTeam: market-driven roles (attacker, defender, two "
                   "supporters, goalie) on GA-tuned force fields", dispatch.MARKET,
                   aliases=("marketteam",), make_memory=market.make_memory))
+register(TeamSpec("dooghomog", "DoogHomoG: attack / goalie / goon roles from two closest-to "
+                  "tests; a random heading when stuck over 50 ticks", dispatch.DOOGHOMOG,
+                  make_memory=dooghomog.make_memory))
+register(TeamSpec("doogheterog", "DoogHeteroG: DoogHomoG with a goalie-harassing player 4 "
+                  "(Tocchet) and a stuck limit of 100 ticks", dispatch.DOOGHETEROG,
+                  make_memory=dooghomog.make_memory))
