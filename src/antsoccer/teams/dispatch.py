@@ -23,6 +23,7 @@ from antsoccer.teams import (
     basic,
     braitenberg,
     brian,
+    daveheterog,
     doogheterog,
     dooghomog,
     gotoball,
@@ -36,12 +37,13 @@ BASIC, SCHEMA, BRIAN, AIK = 3, 4, 5, 6
 MARKET = 7
 BRAITENBERG = 8
 # the ladder teams (spec/ladder): fixed ids, one per team
-DOOGHETEROG, DOOGHOMOG = 14, 15
+DAVEHETEROG, DOOGHETEROG, DOOGHOMOG = 13, 14, 15
 
 _KERNELS = {NULL: null.decide, GOTOBALL: gotoball.decide, BASIC: basic.decide,
             SCHEMA: schema_demo.decide, BRIAN: brian.decide, AIK: aik.decide,
             MARKET: market.decide, BRAITENBERG: braitenberg.decide,
-            DOOGHETEROG: doogheterog.decide, DOOGHOMOG: dooghomog.decide}
+            DAVEHETEROG: daveheterog.decide, DOOGHETEROG: doogheterog.decide,
+            DOOGHOMOG: dooghomog.decide}
 #: each team id's kernel, inlined where the id is a compile-time constant (the same Python
 #: function compiled into the caller: the kernels themselves stay ordinary functions, so
 #: a loop over run-time ids calls them, as before, instead of compiling nine bodies in)

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from antsoccer.errors import UnknownTeamError
-from antsoccer.teams import aik, braitenberg, dispatch, dooghomog, market, schema_demo
+from antsoccer.teams import aik, braitenberg, daveheterog, dispatch, dooghomog, market, schema_demo
 
 
 def no_memory(cfg, side: int, seed: int):
@@ -108,3 +108,6 @@ register(TeamSpec("dooghomog", "DoogHomoG: attack / goalie / goon roles from two
 register(TeamSpec("doogheterog", "DoogHeteroG: DoogHomoG with a goalie-harassing player 4 "
                   "(Tocchet) and a stuck limit of 100 ticks", dispatch.DOOGHETEROG,
                   make_memory=dooghomog.make_memory))
+register(TeamSpec("daveheterog", "DaveHeteroG: offender, goalie and three markers from a "
+                  "greedy allocation; unemployed markers drive in a random direction",
+                  dispatch.DAVEHETEROG, make_memory=daveheterog.make_memory))
