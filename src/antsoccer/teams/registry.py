@@ -8,7 +8,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from antsoccer.errors import UnknownTeamError
-from antsoccer.teams import aik, braitenberg, dispatch, kechze, market, schema_demo
+from antsoccer.teams import (
+    aik,
+    braitenberg,
+    daveheterog,
+    dispatch,
+    dooghomog,
+    femmebotsheterog,
+    kechze,
+    market,
+    permhomog,
+    schema_demo,
+)
 
 
 def no_memory(cfg, side: int, seed: int):
@@ -116,3 +127,11 @@ register(TeamSpec("commteam", "CommTeam: BasicTeam plus a message demo (player 3
                   "player 2 it can kick; nothing reads it)", dispatch.COMMTEAM))
 register(TeamSpec("sibheterog", "SibHeteroG: BasicTeam derivative: goal-line goalie, cherry "
                   "picker, two wings, lead forward", dispatch.SIBHETEROG))
+register(TeamSpec("dooghomog", "DoogHomoG: attack / goalie / goon roles from two closest-to "
+                  "tests; a random heading when stuck over 50 ticks", dispatch.DOOGHOMOG,
+                  make_memory=dooghomog.make_memory))
+register(TeamSpec("doogheterog", "DoogHeteroG: DoogHomoG with a goalie-harassing player 4 "
+                  "(Tocchet) and a stuck limit of 100 ticks", dispatch.DOOGHETEROG,
+register(TeamSpec("daveheterog", "DaveHeteroG: offender, goalie and three markers from a "
+                  "greedy allocation; unemployed markers drive in a random direction",
+                  dispatch.DAVEHETEROG, make_memory=daveheterog.make_memory))
