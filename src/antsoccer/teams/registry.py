@@ -102,3 +102,6 @@ register(TeamSpec("braitenberg", "the paper's learning team: force-field actions
 register(TeamSpec("market", "MarketTeam: market-driven roles (attacker, defender, two "
                   "supporters, goalie) on GA-tuned force fields", dispatch.MARKET,
                   aliases=("marketteam",), make_memory=market.make_memory))
+register(TeamSpec("loneforwardteamhomog", "LoneForwardTeamHomoG: the robot nearest the ball "
+                  "(5 % handicap) attacks alone; the rest defend on their goal line",
+                  dispatch.LONEFORWARDTEAMHOMOG))
