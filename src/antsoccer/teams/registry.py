@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from antsoccer.errors import UnknownTeamError
-from antsoccer.teams import aik, braitenberg, dispatch, market, schema_demo
+from antsoccer.teams import aik, braitenberg, dispatch, market, permhomog, schema_demo
 
 
 def no_memory(cfg, side: int, seed: int):
@@ -105,3 +105,6 @@ register(TeamSpec("market", "MarketTeam: market-driven roles (attacker, defender
 register(TeamSpec("loneforwardteamhomog", "LoneForwardTeamHomoG: the robot nearest the ball "
                   "(5 % handicap) attacks alone; the rest defend on their goal line",
                   dispatch.LONEFORWARDTEAMHOMOG))
+register(TeamSpec("permhomog", "PermHomoG: five tactical spots round the ball, assigned by "
+                  "trying all 120 permutations (each robot its own)", dispatch.PERMHOMOG,
+                  make_memory=permhomog.make_memory))
