@@ -23,6 +23,7 @@ from antsoccer.teams import (
     basic,
     braitenberg,
     brian,
+    femmebotsheterog,
     gotoball,
     loneforwardteamhomog,
     market,
@@ -41,7 +42,8 @@ FEMMEBOTSHETEROG, LONEFORWARDTEAMHOMOG, PERMHOMOG, SCHEMANEWHETERO = 16, 19, 21,
 _KERNELS = {NULL: null.decide, GOTOBALL: gotoball.decide, BASIC: basic.decide,
             SCHEMA: schema_demo.decide, BRIAN: brian.decide, AIK: aik.decide,
             MARKET: market.decide, BRAITENBERG: braitenberg.decide,
-            LONEFORWARDTEAMHOMOG: loneforwardteamhomog.decide, PERMHOMOG: permhomog.decide}
+            LONEFORWARDTEAMHOMOG: loneforwardteamhomog.decide, PERMHOMOG: permhomog.decide,
+            FEMMEBOTSHETEROG: femmebotsheterog.decide}
 #: each team id's kernel, inlined where the id is a compile-time constant (the same Python
 #: function compiled into the caller: the kernels themselves stay ordinary functions, so
 #: a loop over run-time ids calls them, as before, instead of compiling nine bodies in)

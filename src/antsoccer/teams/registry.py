@@ -8,7 +8,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from antsoccer.errors import UnknownTeamError
-from antsoccer.teams import aik, braitenberg, dispatch, market, permhomog, schema_demo
+from antsoccer.teams import (
+    aik,
+    braitenberg,
+    dispatch,
+    femmebotsheterog,
+    market,
+    permhomog,
+    schema_demo,
+)
 
 
 def no_memory(cfg, side: int, seed: int):
@@ -108,3 +116,6 @@ register(TeamSpec("loneforwardteamhomog", "LoneForwardTeamHomoG: the robot neare
 register(TeamSpec("permhomog", "PermHomoG: five tactical spots round the ball, assigned by "
                   "trying all 120 permutations (each robot its own)", dispatch.PERMHOMOG,
                   make_memory=permhomog.make_memory))
+register(TeamSpec("femmebotsheterog", "FemmeBotsHeteroG: fixed roles (goalkeeper, defender, "
+                  "centre, two attackers at fixed posts) steering one persistent vector each",
+                  dispatch.FEMMEBOTSHETEROG, make_memory=femmebotsheterog.make_memory))
