@@ -135,3 +135,12 @@ register(TeamSpec("doogheterog", "DoogHeteroG: DoogHomoG with a goalie-harassing
 register(TeamSpec("daveheterog", "DaveHeteroG: offender, goalie and three markers from a "
                   "greedy allocation; unemployed markers drive in a random direction",
                   dispatch.DAVEHETEROG, make_memory=daveheterog.make_memory))
+register(TeamSpec("loneforwardteamhomog", "LoneForwardTeamHomoG: the robot nearest the ball "
+                  "(5 % handicap) attacks alone; the rest defend on their goal line",
+                  dispatch.LONEFORWARDTEAMHOMOG))
+register(TeamSpec("permhomog", "PermHomoG: five tactical spots round the ball, assigned by "
+                  "trying all 120 permutations (each robot its own)", dispatch.PERMHOMOG,
+                  make_memory=permhomog.make_memory))
+register(TeamSpec("femmebotsheterog", "FemmeBotsHeteroG: fixed roles (goalkeeper, defender, "
+                  "centre, two attackers at fixed posts) steering one persistent vector each",
+                  dispatch.FEMMEBOTSHETEROG, make_memory=femmebotsheterog.make_memory))
