@@ -53,7 +53,7 @@ from antsoccer.sim.sensing import (
 )
 from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED
 from antsoccer.sim.vec import PI, setr, setx, sety, vadd, vec, vlen, vsub
-from antsoccer.teams.basic import _behind_ball_t
+from antsoccer.teams.basic import behind_ball_t
 
 R = 0.06  # ROBOT_RADIUS (m): the attack spot's distance behind the ball
 AIM = 0.9 * (0.4 / 2)  # = 0.18000000000000002 m: aim point offset in their goal
@@ -204,7 +204,7 @@ def attack(st, ph, k, px, py):
         aimy = tgy + AIM
     elif py < 0.0:
         aimy = tgy - AIM
-    return _behind_ball_t(bx, by, tgx, aimy, R)[2], vlen(tgx, tgy) < KICK_DISTANCE
+    return behind_ball_t(bx, by, tgx, aimy, R)[2], vlen(tgx, tgy) < KICK_DISTANCE
 
 
 @njit(cache=True, inline="always")
