@@ -132,6 +132,7 @@ register(TeamSpec("dooghomog", "DoogHomoG: attack / goalie / goon roles from two
                   make_memory=dooghomog.make_memory))
 register(TeamSpec("doogheterog", "DoogHeteroG: DoogHomoG with a goalie-harassing player 4 "
                   "(Tocchet) and a stuck limit of 100 ticks", dispatch.DOOGHETEROG,
+                  make_memory=dooghomog.make_memory))
 register(TeamSpec("daveheterog", "DaveHeteroG: offender, goalie and three markers from a "
                   "greedy allocation; unemployed markers drive in a random direction",
                   dispatch.DAVEHETEROG, make_memory=daveheterog.make_memory))
