@@ -37,6 +37,7 @@ COMMANDS = (
     "bench",
     "teams",
     "tournament",
+    "ladder",
     "reproduce",
     "export",
     "sweep",

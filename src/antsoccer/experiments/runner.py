@@ -92,6 +92,67 @@ class RayExecutor:
             return
 
 
+class InlineExecutor:
+    """One "worker": this process.  A task runs when its result is asked for (so nothing
+    is computed ahead of the driver, and Ctrl-C reaches the task at once); no pool to
+    spawn, no compiled code loaded twice."""
+
+    workers = 1
+
+    @staticmethod
+    def submit(fn, *args):
+        return _Deferred(fn, args)
+
+    @staticmethod
+    def wait_any(handles):
+        return {next(iter(handles))}
+
+    @staticmethod
+    def result(handle):
+        return handle.fn(*handle.args)
+
+    def shutdown(self, cancel: bool = False) -> None:
+        pass
+
+
+class _Deferred:
+    """A task of InlineExecutor: the call, made when its result is asked for."""
+
+    __slots__ = ("fn", "args")
+
+    def __init__(self, fn, args):
+        self.fn, self.args = fn, args
+
+
+def run_jobs(executor, fn, jobs, on_result: Callable, depth: int = 2) -> None:
+    """``fn(*job)`` for every job on `executor`, at most `depth` x its workers in flight
+    (a worker never waits for the driver); ``on_result(job, result)`` is called in this
+    process as each job ends, in the order they end (the driver stores it there).  An
+    error or Ctrl-C stops the executor at once: what was in flight is lost, what
+    on_result kept is kept.  The executor is shut down at the end either way."""
+    pending = iter(jobs)
+    in_flight = {}
+
+    def fill():
+        while len(in_flight) < depth * executor.workers:
+            job = next(pending, None)
+            if job is None:
+                return
+            in_flight[executor.submit(fn, *job)] = job
+
+    try:
+        fill()
+        while in_flight:
+            for handle in executor.wait_any(set(in_flight)):
+                job = in_flight.pop(handle)
+                on_result(job, executor.result(handle))
+            fill()
+    except BaseException:
+        executor.shutdown(cancel=True)
+        raise
+    executor.shutdown()
+
+
 def warm_pair(spec_dict: dict, opponent: str) -> str:
     """Compile (or load from the cache) the learner's game loop against `opponent`: a 0.1 s
     game.  Runs in a worker; returns the opponent."""
@@ -126,9 +187,11 @@ def warm_up(executor, units) -> None:
             executor.result(handle)
 
 
-def make_executor(kind: str, workers: int, address: str | None = None):
+def make_executor(kind: str, workers: int, address: str | None = None, inline: bool = False):
+    """The executor `kind` (local or ray) with `workers`; with `inline`, one local worker
+    is this process itself (:class:`InlineExecutor`)."""
     if kind == "local":
-        return LocalExecutor(workers)
+        return InlineExecutor() if inline and workers <= 1 else LocalExecutor(workers)
     if kind == "ray":
         return RayExecutor(address, workers if not address else None)
     raise AntsoccerError(f"unknown executor {kind!r}; choose local or ray")

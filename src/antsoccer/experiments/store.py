@@ -19,6 +19,9 @@ Tables (plain SQLite; read them with ``sqlite3`` or ``pandas.read_sql``):
   (action, dx, dy) relative to the ball per tick (float32 bytes), for the formation study.
 - ``stage_tables(combo, seed, stage, games_played, n_states, q)``: the learner's table at
   the end of each stage (an evaluation unit starts from one of them).
+- ``pair_games(west, east, game, game_seed, west_goals, east_goals, west_goal_ticks,
+  east_goal_ticks, wall_s)``: one row per game between two fixed teams (``antsoccer
+  ladder``): game ``game`` of the pair with ``west`` as West; goal ticks are JSON lists.
 
 Recorded games (units with ``record``) are files beside the database:
 ``recordings/<combo>/seed<seed>/s<stage>-<opponent>-game<NNN>.npz`` (NNN counts from 1),
@@ -69,6 +72,10 @@ CREATE TABLE IF NOT EXISTS stage_tables (
     combo TEXT NOT NULL, seed INTEGER NOT NULL, stage INTEGER NOT NULL,
     games_played INTEGER NOT NULL, n_states INTEGER NOT NULL, q BLOB NOT NULL,
     PRIMARY KEY (combo, seed, stage));
+CREATE TABLE IF NOT EXISTS pair_games (
+    west TEXT NOT NULL, east TEXT NOT NULL, game INTEGER NOT NULL, game_seed INTEGER NOT NULL,
+    west_goals INTEGER NOT NULL, east_goals INTEGER NOT NULL, west_goal_ticks TEXT NOT NULL,
+    east_goal_ticks TEXT NOT NULL, wall_s REAL NOT NULL, PRIMARY KEY (west, east, game));
 """
 
 RECORDINGS = "recordings"
@@ -84,6 +91,10 @@ GAME_COLUMNS = ("combo", "seed", "stage", "game", "opponent", "game_seed", "own_
                 "decisions", "explored", "wall_s")
 #: the columns that are results (the same whether or not a run was interrupted)
 RESULT_COLUMNS = GAME_COLUMNS[:-1]
+PAIR_GAME_COLUMNS = ("west", "east", "game", "game_seed", "west_goals", "east_goals",
+                     "west_goal_ticks", "east_goal_ticks", "wall_s")
+#: the pair games' result columns (all but the wall time)
+PAIR_RESULT_COLUMNS = PAIR_GAME_COLUMNS[:-1]
 
 
 def _lock_directory(run_dir: Path):
@@ -313,6 +324,33 @@ class ResultsStore:
                 "combo=? ORDER BY seed, stage, game", (combo,)):
             out.append((seed, stage, game, np.frombuffer(data, "<f4").reshape(t, n, 3)))
         return out
+
+    # -- games between two fixed teams (antsoccer ladder) ---------------------------------
+    def add_pair_games(self, rows: list[dict]) -> None:
+        """Rows of games between fixed teams (keys: PAIR_GAME_COLUMNS), in one transaction."""
+        if not rows:
+            return
+        values = [tuple(json.dumps(r[c]) if c.endswith("_ticks") else r[c]
+                        for c in PAIR_GAME_COLUMNS) for r in rows]
+        self.db.execute("BEGIN")
+        self.db.executemany(f"INSERT INTO pair_games VALUES "
+                            f"({', '.join('?' * len(PAIR_GAME_COLUMNS))})", values)
+        self.db.execute("COMMIT")
+
+    def pair_games(self) -> list[dict]:
+        """Every stored pair game, ordered by (west, east, game)."""
+        out = []
+        for row in self.db.execute(f"SELECT {', '.join(PAIR_GAME_COLUMNS)} FROM pair_games "
+                                   "ORDER BY west, east, game"):
+            r = dict(zip(PAIR_GAME_COLUMNS, row))
+            for key in ("west_goal_ticks", "east_goal_ticks"):
+                r[key] = json.loads(r[key])
+            out.append(r)
+        return out
+
+    def stored_pair_games(self) -> set[tuple[str, str, int]]:
+        """(west, east, game) of every stored pair game: what a resumed run skips."""
+        return set(self.db.execute("SELECT west, east, game FROM pair_games"))
 
     def units(self) -> list[tuple[str, int, str, float | None]]:
         return list(self.db.execute("SELECT combo, seed, status, wall_s FROM runs ORDER BY "
