@@ -1,0 +1,189 @@
+"""``antsoccer ladder``: the round robin, its store and resume, and the rating."""
+
+from __future__ import annotations
+
+import json
+import sqlite3
+
+import numpy as np
+import pytest
+
+from antsoccer.cli import main
+from antsoccer.experiments import ladder
+from antsoccer.experiments.runner import InlineExecutor, LocalExecutor
+from antsoccer.experiments.store import PAIR_RESULT_COLUMNS, ResultsStore
+
+TEAMS = ("brian", "gotoball", "null")
+TINY = ["--teams", "brian,gotoball,null", "--games", "2", "--length", "5", "--workers", "1",
+        "--bootstrap", "50"]
+
+
+def results(store) -> list[tuple]:
+    return [tuple(g[c] for c in PAIR_RESULT_COLUMNS) for g in store.pair_games()]
+
+
+def tiny_config(games: int = 2, length: float = 5.0, teams=TEAMS) -> ladder.LadderConfig:
+    from antsoccer.config import MatchConfig, RulesConfig
+
+    return ladder.LadderConfig(teams=tuple(sorted(teams)), games=games, seed=0,
+                               match=MatchConfig(rules=RulesConfig(length_s=length)))
+
+
+def test_cli_end_to_end(tmp_path, capsys):
+    out = tmp_path / "lad"
+    assert main(["ladder", *TINY, "--out", str(out), "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["games"] == 6 and data["played_now"] == 6  # 3 pairs x 2 games
+    assert sorted(r["team"] for r in data["ratings"]) == sorted(TEAMS)
+    assert [r["rank"] for r in data["ratings"]] == [1, 2, 3]
+    for r in data["ratings"]:
+        assert r["games"] == 4 and r["wins"] + r["draws"] + r["losses"] == 4
+        assert r["low"] <= r["rating"] <= r["high"]
+    assert abs(sum(r["rating"] for r in data["ratings"])) < 1e-6  # mean 0
+    assert (out / "ladder.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert json.loads((out / "ladder.json").read_text())["ratings"] == data["ratings"]
+    db = sqlite3.connect(out / "results.sqlite")
+    rows = db.execute("SELECT west, east, game FROM pair_games").fetchall()
+    assert sorted(rows) == sorted((a, b, 0) for a in TEAMS for b in TEAMS if a != b)
+    # both sides of a pair play the same seed
+    seeds = dict(((w, e), s) for w, e, s in
+                 db.execute("SELECT west, east, game_seed FROM pair_games"))
+    assert seeds["brian", "null"] == seeds["null", "brian"]
+    assert seeds["brian", "null"] != seeds["brian", "gotoball"]
+    # the same command again plays nothing and prints the table and the matrix
+    assert main(["ladder", *TINY, "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "0 games played now" in text
+    assert "head to head" in text and "95% interval" in text
+    table = text.splitlines()[1:4]
+    assert [line.split()[1] for line in table] == [r["team"] for r in data["ratings"]]
+
+
+def test_interrupted_run_resumes_to_the_same_rows(tmp_path):
+    cfg = tiny_config(games=4)
+    with ResultsStore(tmp_path / "a" / "results.sqlite", cfg.to_dict()) as st:
+        assert ladder.run(cfg, st, InlineExecutor()) == 12
+        whole = results(st)
+    calls = []
+
+    def stop_after_two(rows):
+        calls.append(rows)
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+
+    with ResultsStore(tmp_path / "b" / "results.sqlite", cfg.to_dict()) as st, \
+            pytest.raises(KeyboardInterrupt):
+        ladder.run(cfg, st, InlineExecutor(), on_progress=stop_after_two)
+    with ResultsStore(tmp_path / "b" / "results.sqlite", cfg.to_dict()) as st:
+        kept = len(st.pair_games())
+        assert 0 < kept < 12  # the chunks stored before Ctrl-C are kept
+        assert ladder.run(cfg, st, InlineExecutor()) == 12 - kept
+        assert results(st) == whole
+
+
+def test_worker_pool_plays_the_same_games(tmp_path):
+    cfg = tiny_config()
+    with ResultsStore(tmp_path / "a" / "results.sqlite", cfg.to_dict()) as st:
+        ladder.run(cfg, st, InlineExecutor())
+        inline = results(st)
+    with ResultsStore(tmp_path / "b" / "results.sqlite", cfg.to_dict()) as st:
+        ladder.run(cfg, st, LocalExecutor(2))
+        assert results(st) == inline
+
+
+def test_another_configuration_in_the_same_directory_is_refused(tmp_path, capsys):
+    out = str(tmp_path / "lad")
+    assert main(["ladder", *TINY, "--out", out, "--json"]) == 0
+    capsys.readouterr()
+    assert main(["ladder", *TINY, "--seed", "1", "--out", out]) == 2
+    assert "another configuration" in capsys.readouterr().err
+
+
+def test_stronger_team_is_rated_above_weaker():
+    """BrianTeam beats NullTeam (five robots that never move) in every 60 s game."""
+    from antsoccer.parallel import play_one
+
+    cfg = tiny_config(games=8, length=60.0, teams=("brian", "null"))
+    games = []
+    for job in cfg.jobs():
+        games += ladder.play_pair_games(*job)
+    assert len(games) == 8
+    r = {x.team: x for x in ladder.rate(games, list(cfg.teams), resamples=200, seed=0)}
+    assert r["brian"].rank == 1 and r["null"].rank == 2
+    assert r["brian"].low > r["null"].high
+    assert r["brian"].wins == 8  # so the virtual draw alone keeps the rating finite
+    assert np.isfinite(r["brian"].rating) and r["brian"].rating < 1000
+    assert play_one(("brian", "null", games[0]["game_seed"], cfg.match.to_dict()))[
+        "west_goals"] == next(g for g in games if g["west"] == "brian")["west_goals"]
+
+
+def _synthetic_games(strength: dict, per_pair: int, seed: int, draw: float = 0.0):
+    """Outcomes drawn from a Bradley-Terry model with the given log-strengths."""
+    rng = np.random.default_rng(seed)
+    games = []
+    teams = sorted(strength)
+    for a in teams:
+        for b in teams:
+            if a == b:
+                continue
+            p = 1 / (1 + np.exp(strength[b] - strength[a]))
+            for i in range(per_pair):
+                u = rng.random()
+                w, e = ((1, 1) if u < draw else (1, 0) if u < draw + (1 - draw) * p
+                        else (0, 1))
+                games.append({"west": a, "east": b, "game": i, "west_goals": w,
+                              "east_goals": e})
+    return games
+
+
+def test_rating_recovers_a_known_order():
+    strength = {"a": 2.0, "b": 1.0, "c": 0.0, "d": -1.5}
+    games = _synthetic_games(strength, per_pair=200, seed=3)
+    r = ladder.rate(games, sorted(strength), resamples=100, seed=1)
+    assert [x.team for x in r] == ["a", "b", "c", "d"]
+    fitted = {x.team: x.rating / ladder.ELO for x in r}
+    truth = {k: v - np.mean(list(strength.values())) for k, v in strength.items()}
+    for k in strength:
+        assert abs(fitted[k] - truth[k]) < 0.25
+        x = next(y for y in r if y.team == k)
+        assert x.low < x.rating < x.high
+
+
+def test_draws_count_half_a_win():
+    # a drew all its games with b; b and c beat each other equally often
+    games = [{"west": "a", "east": "b", "west_goals": 1, "east_goals": 1}] * 10 + \
+        [{"west": "b", "east": "a", "west_goals": 0, "east_goals": 0}] * 10
+    r = {x.team: x for x in ladder.rate(games, ["a", "b"], resamples=20)}
+    assert r["a"].rating == pytest.approx(0.0, abs=1e-6)
+    assert r["b"].rating == pytest.approx(0.0, abs=1e-6)
+    assert r["a"].draws == 20 and r["a"].score == 0.5
+    wins = [{"west": "a", "east": "b", "west_goals": 1, "east_goals": 0}] * 10 + \
+        [{"west": "b", "east": "a", "west_goals": 1, "east_goals": 1}] * 10
+    r = {x.team: x for x in ladder.rate(wins, ["a", "b"], resamples=0)}
+    # a scores 15 of 20 points: with the virtual draw 15.5 : 5.5
+    assert (r["a"].rating - r["b"].rating) / ladder.ELO == pytest.approx(np.log(15.5 / 5.5))
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--teams", "brian,nosuchteam"], "unknown team 'nosuchteam'"),
+    (["--teams", "brian,BrianTeam"], "at least two different teams"),
+    (["--teams", "brian,empty"], "fields no robots"),
+    (["--teams", "brian,null", "--games", "3"], "even number"),
+])
+def test_bad_input_is_one_clear_line(tmp_path, capsys, args, message):
+    assert main(["ladder", *args, "--out", str(tmp_path / "x")]) == 2
+    err = capsys.readouterr().err
+    assert message in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "x" / "results.sqlite").exists()
+
+
+def test_default_teams_are_every_built_in_team_with_robots():
+    from antsoccer.teams import registry
+
+    teams = ladder.default_teams()
+    assert "empty" not in teams and {"null", "market", "braitenberg", "brian"} <= set(teams)
+    assert set(ladder.ladder_teams()) <= set(teams)
+    assert len(teams) == sum(1 for s in registry._REGISTRY.values()
+                             if s.python_class is None and s.robots != 0)
+    assert ladder.origin("DoogHomoG") == "ladder" and ladder.origin("aik") == "classic"
+    assert ladder.origin("market") == "paper"
