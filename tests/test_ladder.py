@@ -187,3 +187,58 @@ def test_default_teams_are_every_built_in_team_with_robots():
                              if s.python_class is None and s.robots != 0)
     assert ladder.origin("DoogHomoG") == "ladder" and ladder.origin("aik") == "classic"
     assert ladder.origin("market") == "paper"
+
+
+# -- the graded opponent set: every ladder team plays wherever an opponent is named ----------
+def test_every_ladder_team_is_a_valid_opponent_by_any_case():
+    import argparse
+
+    from antsoccer.commands import reproduce
+    from antsoccer.envs.batch import EnvConfig
+    from antsoccer.teams.registry import get_team
+
+    teams = ladder.ladder_teams()
+    assert len(teams) >= 12
+    p = argparse.ArgumentParser()
+    reproduce.add_arguments(p)
+    for t in teams:
+        mixed = t[0].upper() + t[1:-1] + t[-1].upper()  # e.g. DooghomoG
+        assert get_team(mixed).name == get_team(t.upper()).name == t
+        assert EnvConfig(opponent=mixed).opponent == mixed  # validated: a compiled team
+        cfg = reproduce.config_from(p.parse_args(["--opponents", f"null,{mixed}"]))
+        assert cfg.opponents == ("null", t)
+
+
+def test_a_ladder_team_plays_train_reproduce_tournament_and_the_envs(tmp_path, capsys):
+    """DoogHomoG (by its TeamBots class name) through every consumer, in short games."""
+    from antsoccer.experiments.curriculum import UnitSpec, play_chunk
+
+    assert main(["train", "--against", "DoogHomoG", "--games", "1", "--length", "2",
+                 "--table", str(tmp_path / "t.json"), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["against"] == "dooghomog"
+    assert main(["tournament", "DoogHomoG", "brian", "--games", "1", "--length", "2",
+                 "--workers", "1", "--json"]) == 0
+    assert {r["team"] for r in json.loads(capsys.readouterr().out)["table"]} == {
+        "dooghomog", "brian"}
+    rows, _, _ = play_chunk("c", 0, UnitSpec(stages=(("dooghomog", 1),), length_s=2.0
+                                             ).to_dict(), None, 1)
+    assert rows[0]["opponent"] == "dooghomog"
+    pytest.importorskip("gymnasium")
+    pytest.importorskip("pettingzoo")
+    import gymnasium as gym
+
+    import antsoccer.envs as E
+
+    env = gym.make("antsoccer/Soccer5v5-v0", opponent="DoogHomoG", length_s=2.0)
+    env.reset(seed=1)
+    done = False
+    while not done:
+        _, _, term, trunc, _ = env.step(env.action_space.sample())
+        done = term or trunc
+    par = E.soccer_parallel_env(opponent="DoogHomoG", length_s=2.0)
+    par.reset(seed=2)
+    steps = 0
+    while par.agents:
+        par.step({a: par.action_space(a).sample() for a in par.agents})
+        steps += 1
+    assert steps > 0
