@@ -242,3 +242,21 @@ def test_a_ladder_team_plays_train_reproduce_tournament_and_the_envs(tmp_path, c
         par.step({a: par.action_space(a).sample() for a in par.agents})
         steps += 1
     assert steps > 0
+
+
+def test_breakdown_and_bench_cover_every_ladder_team(capsys):
+    from antsoccer import breakdown
+    from antsoccer.bench import available_cases
+    from antsoccer.commands.bench import print_ladder
+
+    cases = breakdown.breakdown_cases(available_cases())
+    assert set(ladder.ladder_teams()) <= {n for c in cases for n in c}
+    rows = [{"west": t, "east": "brian", "games": 3, "meets_goal": k % 2 == 0,
+             "sim_seconds_per_wall_second": 9000.0 - 2000 * (k % 2)}
+            for k, t in enumerate(ladder.ladder_teams())]
+    print_ladder(rows)
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert len(lines) == 2 + len(rows)
+    assert lines[2].split()[:3] == [rows[0]["west"], "v", "brian"]
+    assert lines[2].endswith("met") and lines[3].endswith("MISSED")
+    assert len({line.rfind("  ") for line in lines[1:]}) == 1  # columns aligned

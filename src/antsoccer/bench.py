@@ -38,18 +38,19 @@ def available_cases():
 
 
 def measure_case(west: str, east: str, min_seconds: float = 1.0, length_s: float = 120.0,
-                 seed: int = 0) -> dict:
-    """Play two-minute games for at least `min_seconds` of wall time (after a warm-up)."""
+                 seed: int = 0, clock=time.perf_counter) -> dict:
+    """Play two-minute games for at least `min_seconds` of `clock` time (after a warm-up;
+    wall time by default, ``time.thread_time`` for this thread's CPU time)."""
     from antsoccer.match import Game
 
     cfg = MatchConfig().with_(rules=MatchConfig().rules.__class__(length_s=length_s))
     Game(west, east, seed, cfg).run()  # compile / warm up
     games = 0
-    start = time.perf_counter()
+    start = clock()
     while True:
         Game(west, east, seed + games, cfg).run()
         games += 1
-        wall = time.perf_counter() - start
+        wall = clock() - start
         if wall >= min_seconds and games >= 3:
             break
     sim = games * length_s
@@ -119,8 +120,30 @@ def run_breakdown(progress=None, repeats: int = 5) -> dict:
             "teams": teams}
 
 
+#: the ladder teams' goal against BrianTeam (issue 24: ten times the original Java)
+LADDER_GOAL = 8000.0
+
+
+def measure_ladder(min_seconds: float = 1.0, against: str = "brian", length_s: float = 600.0,
+                   progress=None) -> list[dict]:
+    """Every registered TeamBots ladder team (as West) against `against` in TeamBots'
+    standard 600-s games: simulated seconds per second of this thread's CPU time (on a
+    shared machine, what one quiet core would do)."""
+    from antsoccer.experiments.ladder import ladder_teams
+
+    rows = []
+    for team in ladder_teams():
+        if progress:
+            progress(f"ladder {team} vs {against}")
+        row = measure_case(team, against, min_seconds, length_s, clock=time.thread_time)
+        row["clock"] = "thread CPU time"
+        row["meets_goal"] = row["sim_seconds_per_wall_second"] >= LADDER_GOAL
+        rows.append(row)
+    return rows
+
+
 def run_bench(min_seconds: float = 1.0, startup: bool = True, progress=None,
-              breakdown: bool = False) -> dict:
+              breakdown: bool = False, ladder: bool = False) -> dict:
     result = {"cases": [], "reference": None, "cold_start_s": None, "warm_start_s": None}
     if startup:
         with tempfile.TemporaryDirectory(prefix="antsoccer-numba-") as cache:
@@ -144,4 +167,6 @@ def run_bench(min_seconds: float = 1.0, startup: bool = True, progress=None,
         result["cases"].append(case)
     if breakdown:
         result["breakdown"] = run_breakdown(progress)
+    if ladder:
+        result["ladder"] = measure_ladder(min_seconds, progress=progress)
     return result
