@@ -260,3 +260,20 @@ def test_breakdown_and_bench_cover_every_ladder_team(capsys):
     assert lines[2].split()[:3] == [rows[0]["west"], "v", "brian"]
     assert lines[2].endswith("met") and lines[3].endswith("MISSED")
     assert len({line.rfind("  ") for line in lines[1:]}) == 1  # columns aligned
+
+
+def test_the_published_ladder_orders_registered_teams_bottom_up():
+    from antsoccer.errors import ConfigError
+    from antsoccer.teams.registry import get_team
+
+    for length in (120.0, 600.0):
+        order = ladder.ladder_order(length)
+        lad = next(x for x in ladder.published() if x["length_s"] == length)
+        ratings = [r["rating"] for r in lad["ratings"]]
+        assert ratings == sorted(ratings, reverse=True)
+        assert order == [r["team"] for r in lad["ratings"]][::-1]  # weakest first
+        assert ladder.ladder_order(length, weakest_first=False) == order[::-1]
+        assert all(get_team(t).name == t for t in order)
+        assert lad["games_per_pair"] >= 20 and lad["command"].startswith("antsoccer ladder")
+    with pytest.raises(ConfigError, match="no published ladder"):
+        ladder.ladder_order(30.0)

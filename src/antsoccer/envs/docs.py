@@ -73,6 +73,47 @@ def _card(cls) -> str:
     return doc
 
 
+def ladder_section() -> str:
+    """The opponents from the weakest to the strongest, from the ladders shipped in
+    ``antsoccer/data/ladder.json`` (``antsoccer ladder``, docs/ladder.md)."""
+    from antsoccer.experiments.ladder import published
+
+    ladders = {lad["length_s"]: lad for lad in published()}
+    lengths = sorted(ladders)
+    main = 120.0 if 120.0 in ladders else lengths[0]  # the envs' default game length
+    by_len = {n: {r["team"]: r for r in ladders[n]["ratings"]} for n in lengths}
+    lines = ["## Opponents: the ladder, bottom up\n",
+             "Every built-in team is an `opponent` (registry names, any case: `dooghomog`, "
+             "`DoogHomoG`).  Ranked by `antsoccer ladder` (a seeded round robin on both "
+             "sides, Bradley-Terry ratings on wins, draws and losses, Elo scale, mean 0; "
+             "docs/ladder.md), weakest first, so that a learner can climb it from the "
+             "bottom up:\n",
+             "```python",
+             "from antsoccer.experiments.ladder import ladder_order",
+             "",
+             f"for opponent in ladder_order({main:g}):  # weakest first",
+             "    env = gym.make(\"antsoccer/Soccer5v5-v0\", opponent=opponent)",
+             "    ...  # train until it wins, then go on up",
+             "```\n",
+             "| step | opponent | " + " | ".join(f"rating at {n:g} s [95%]" for n in lengths)
+             + " |",
+             "|---|---|" + "---|" * len(lengths)]
+    order = [r["team"] for r in ladders[main]["ratings"]][::-1]
+    for k, team in enumerate(order, 1):
+        cells = []
+        for n in lengths:
+            r = by_len[n].get(team)
+            cells.append("-" if r is None else
+                         f"{r['rating']:+.0f} [{r['low']:+.0f}, {r['high']:+.0f}] "
+                         f"(rank {r['rank']})")
+        lines.append(f"| {k} | `{team}` | " + " | ".join(cells) + " |")
+    cmds = "; ".join(f"`{ladders[n]['command']}`" for n in lengths)
+    lines.append(f"\n`braitenberg` is the learning team with a fresh table.  Made by {cmds}, "
+                 "then `python -m antsoccer.experiments.ladder --publish RUN_DIR...`; a "
+                 "team's neighbours within its interval are as strong as it.\n")
+    return "\n".join(lines)
+
+
 def render() -> str:
     from antsoccer.envs.gym_env import SoccerEnv, SoccerVectorEnv
     from antsoccer.envs.soccer_v0 import SoccerParallelEnv
@@ -97,6 +138,7 @@ def render() -> str:
         parts.append(f"## {title}\n")
         parts.append(_card(cls))
         parts.append("")
+    parts.append(ladder_section())
     parts.append(textwrap.dedent("""\
         ## Speed
 

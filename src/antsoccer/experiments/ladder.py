@@ -400,3 +400,65 @@ def summary(cfg: LadderConfig, ratings: list[Rating], games: list[dict]) -> dict
                             f"{VIRTUAL_DRAWS:g} virtual draw per pair; Elo scale, mean 0",
             "ratings": [r.to_dict() for r in ratings],
             "head_to_head": head_to_head(games, [r.team for r in ratings])}
+
+
+# -- the published ladder (package data) -------------------------------------------------
+#: the ladders shipped with the package (written by ``--publish``, read by ladder_order)
+PUBLISHED = "ladder.json"
+
+
+def published() -> list[dict]:
+    """The ladders shipped in ``antsoccer/data/ladder.json``: one dict per game length
+    (command, length_s, games_per_pair, seed, ratings best first)."""
+    import json
+    from importlib import resources
+
+    path = resources.files("antsoccer.data") / PUBLISHED
+    return json.loads(path.read_text())["ladders"]
+
+
+def ladder_order(length_s: float = 120.0, weakest_first: bool = True) -> list[str]:
+    """The teams of the published ladder of games of `length_s` (120 or 600), from the
+    weakest to the strongest (a curriculum of opponents, bottom up), or the reverse."""
+    for lad in published():
+        if lad["length_s"] == length_s:
+            best_first = [r["team"] for r in lad["ratings"]]
+            return best_first[::-1] if weakest_first else best_first
+    lengths = ", ".join(f"{lad['length_s']:g}" for lad in published())
+    raise ConfigError(f"no published ladder of {length_s:g}-s games (there are: {lengths})")
+
+
+def publish(run_dirs: list[str], out: Path) -> Path:
+    """Write the ladders of finished run directories (their ladder.json) as package data."""
+    import json
+
+    ladders = []
+    for d in run_dirs:
+        s = json.loads((Path(d) / "ladder.json").read_text())
+        keep = ("team", "rating", "low", "high", "rank", "rank_low", "rank_high", "score")
+        ladders.append({"command": s["command"], "length_s": s["length_s"],
+                        "games_per_pair": s["games_per_pair"], "seed": s["seed"],
+                        "games": s["games"], "bootstrap_resamples": s["bootstrap_resamples"],
+                        "ratings": [{k: r[k] for k in keep} for r in s["ratings"]]})
+    ladders.sort(key=lambda lad: lad["length_s"])
+    out.write_text(json.dumps({"ladders": ladders}, indent=1) + "\n")
+    return out
+
+
+def main(argv=None) -> int:
+    import argparse
+
+    p = argparse.ArgumentParser(prog="python -m antsoccer.experiments.ladder",
+                                description="publish finished ladders as package data "
+                                            "(the order docs/envs.md shows)")
+    p.add_argument("--publish", nargs="+", metavar="RUN_DIR", required=True,
+                   help="run directories of `antsoccer ladder` (one per game length)")
+    p.add_argument("--out", default=str(Path(__file__).resolve().parents[1] / "data" /
+                                        PUBLISHED), help="file to write")
+    a = p.parse_args(argv)
+    print(f"wrote {publish(a.publish, Path(a.out))}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
