@@ -36,6 +36,8 @@ class TabularAgent:
         self.visits = np.zeros(c.n_states * N_ACT)
         if table is not None:
             self.q[:] = np.asarray(table, dtype=np.float64).ravel()
+        #: the values acted on: Q itself, or its running average over games (as the team)
+        self.policy = self.q.copy() if c.policy_average_games > 0 else self.q
         self.rng = np.zeros(1, np.int64)
         self.games_played = 0
 
@@ -98,7 +100,7 @@ class TabularAgent:
                 if not infos[a]["deciding"]:
                     continue
                 s = int(obs[a])
-                a2, _ = QL.choose(self.q, s, N_ACT, eps, self.rng, 0)
+                a2, _ = QL.choose(self.policy, s, N_ACT, eps, self.rng, 0)
                 if learning:
                     if pending[i]:
                         QL.watkins_update(self.q, traces[i], s_prev[i], a_prev[i],
@@ -116,6 +118,9 @@ class TabularAgent:
                 break
         if learning:
             self.games_played += 1
+            if c.policy_average_games > 0:
+                step = 1.0 / min(self.games_played, c.policy_average_games)
+                self.policy += step * (self.q - self.policy)
         return info_score(infos[agents[0]])
 
 

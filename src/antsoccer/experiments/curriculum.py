@@ -108,12 +108,20 @@ def game_seed(combo: str, seed: int, index: int) -> int:
 @dataclass
 class Checkpoint:
     """All the learner carries between games: its Q table, the table's visit counts (the
-    count-based step size reads them) and how many games it played."""
+    count-based step size reads them), the policy table it acts on (when it averages) and
+    how many games it played."""
 
     index: int  #: games of the unit done
     games_played: int
     q: np.ndarray  #: float64[n_states, 5]
     visits: np.ndarray | None = None  #: float64[n_states, 5]; None: not carried
+    policy: np.ndarray | None = None  #: float64[n_states, 5]; None: the robots act on q
+
+    def table(self, config):
+        """This checkpoint as an :class:`~antsoccer.learning.table.ExperienceTable`."""
+        from antsoccer.learning.table import ExperienceTable
+
+        return ExperienceTable(config, self.q, self.games_played, self.visits, self.policy)
 
 
 @dataclass
@@ -121,7 +129,8 @@ class ChunkExtras:
     """What a chunk produces besides its rows (all plain data, sent back to the driver)."""
 
     formations: list = field(default_factory=list)  #: [(stage, game, float32[T, n, 3])]
-    #: [(stage, games_played, float64[n_states, 5])]: the table at the end of each stage
+    #: [(stage, games_played, q float64[n_states, 5], policy float64[n_states, 5] or None)]:
+    #: the table at the end of each stage
     stage_tables: list = field(default_factory=list)
     recordings: list = field(default_factory=list)  #: [(stage, game, Recording)]
 
@@ -160,10 +169,9 @@ def play_chunk(combo: str, seed: int, spec_dict: dict, ckpt: Checkpoint | None,
     team = LearningTeam(spec.learner_config(), freeze=spec.freeze)
     start = 0
     if ckpt is not None:
-        team.set_table(ckpt.q)
-        if ckpt.visits is not None:
-            team.visits[:] = ckpt.visits
-        team.games_played = ckpt.games_played
+        team.set_table(ckpt.table(team.config))
+        if ckpt.visits is None:  # a stage's table: the counts are not carried
+            team.visits[:] = 0.0
         start = ckpt.index
     elif spec.start_from:
         raise ConfigError(f"unit {combo}/{seed} starts from {spec.start_from}: give its table")
@@ -201,10 +209,11 @@ def play_chunk(combo: str, seed: int, spec_dict: dict, ckpt: Checkpoint | None,
         if formation:
             extras.formations.append((stage, g, formation_samples(rec, side)))
         if g == n_stage - 1:
-            extras.stage_tables.append((stage, team.games_played, team.table.copy()))
+            extras.stage_tables.append((stage, team.games_played, team.table.copy(),
+                                        team.policy.copy() if team.averaging else None))
     done = start + len(rows)
-    return rows, Checkpoint(done, team.games_played, team.table.copy(),
-                            team.visits.copy()), extras
+    return rows, Checkpoint(done, team.games_played, team.table.copy(), team.visits.copy(),
+                            team.policy.copy() if team.averaging else None), extras
 
 
 def _recorded_game(team, opponent: str, gseed: int, side: str, match: MatchConfig):

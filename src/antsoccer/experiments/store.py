@@ -12,13 +12,15 @@ Tables (plain SQLite; read them with ``sqlite3`` or ``pandas.read_sql``):
   score_rate, own_goal_ticks, opp_goal_ticks, action_counts, decisions, explored, wall_s)``:
   one row per game; goal ticks and action counts are JSON lists.
 - ``checkpoints(combo, seed, next_index, games_played, q)``: the learner after the last
-  stored game (q: float64 bytes, little endian, n_states rows of the 5 Q values and then
-  the 5 visit counts), written in the same transaction as the games, so a killed run
-  resumes exactly where its rows end.
+  stored game (q: float64 bytes, little endian, n_states rows of the 5 Q values, the 5
+  visit counts and, for a learner that averages, the 5 values of its policy table),
+  written in the same transaction as the games, so a killed run resumes exactly where its
+  rows end.
 - ``formations(combo, seed, stage, game, n_ticks, n_players, data)``: each field player's
   (action, dx, dy) relative to the ball per tick (float32 bytes), for the formation study.
 - ``stage_tables(combo, seed, stage, games_played, n_states, q)``: the learner's table at
-  the end of each stage (an evaluation unit starts from one of them).
+  the end of each stage, with its policy table after the Q values when it averages (an
+  evaluation unit starts from one of them).
 
 Recorded games (units with ``record``) are files beside the database:
 ``recordings/<combo>/seed<seed>/s<stage>-<opponent>-game<NNN>.npz`` (NNN counts from 1),
@@ -222,10 +224,9 @@ class ResultsStore:
         if row is None:
             return None
         q = np.frombuffer(row[3], dtype="<f8").reshape(row[2], -1).copy()
-        if q.shape[1] == 2 * N_ACTIONS:  # Q values, then visit counts
-            return Checkpoint(int(row[0]), int(row[1]), q[:, :N_ACTIONS].copy(),
-                              q[:, N_ACTIONS:].copy())
-        return Checkpoint(int(row[0]), int(row[1]), q)
+        # Q values, then (when carried) visit counts, then (when averaging) the policy
+        parts = [q[:, i:i + N_ACTIONS].copy() for i in range(0, q.shape[1], N_ACTIONS)]
+        return Checkpoint(int(row[0]), int(row[1]), *parts)
 
     def add_games(self, rows: list[dict], ckpt, formations=()) -> None:
         """Rows of consecutive games of one unit and the checkpoint after them, atomically.
@@ -246,7 +247,7 @@ class ResultsStore:
             for key in ("own_goal_ticks", "opp_goal_ticks", "action_counts"):
                 r[key] = json.dumps(r[key])
             values.append(tuple(r[c] for c in GAME_COLUMNS))
-        q = ckpt.q if ckpt.visits is None else np.hstack([ckpt.q, ckpt.visits])
+        q = np.hstack([x for x in (ckpt.q, ckpt.visits, ckpt.policy) if x is not None])
         q = np.ascontiguousarray(q, dtype="<f8")
         self.db.execute("BEGIN")
         self.db.executemany(f"INSERT INTO games VALUES ({', '.join('?' * len(GAME_COLUMNS))})",
@@ -258,8 +259,9 @@ class ResultsStore:
             self.db.execute("INSERT OR REPLACE INTO formations VALUES (?, ?, ?, ?, ?, ?, ?)",
                             (combo, seed, stage, game, data.shape[0], data.shape[1],
                              data.tobytes()))
-        for stage, played, table in getattr(formations, "stage_tables", ()):
-            t = np.ascontiguousarray(table, dtype="<f8")
+        for stage, played, table, policy in getattr(formations, "stage_tables", ()):
+            t = table if policy is None else np.hstack([table, policy])
+            t = np.ascontiguousarray(t, dtype="<f8")
             self.db.execute("INSERT OR REPLACE INTO stage_tables VALUES (?, ?, ?, ?, ?, ?)",
                             (combo, seed, stage, played, t.shape[0], t.tobytes()))
         self.db.execute("COMMIT")
@@ -274,7 +276,8 @@ class ResultsStore:
         if row is None:
             return None
         q = np.frombuffer(row[2], dtype="<f8").reshape(row[1], -1).copy()
-        return Checkpoint(0, int(row[0]), q)
+        policy = q[:, N_ACTIONS:].copy() if q.shape[1] == 2 * N_ACTIONS else None
+        return Checkpoint(0, int(row[0]), q[:, :N_ACTIONS].copy(), policy=policy)
 
     def recordings(self) -> list[Path]:
         """The recorded games in the run directory, in the viewer's (natural) order."""

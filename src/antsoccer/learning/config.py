@@ -77,6 +77,9 @@ class LearnerConfig:
     #: reward of each robot's last action, no bootstrap; traces carry it back) or
     #: per_robot_target (each robot's history, as steps alpha/k towards +-D: bounded)
     initial_q: float = 0.0  #: Q value of every entry of a new table (probabilities 0.2 either way)
+    policy_average_games: float = 0.0  #: H: the robots act on a running average of the Q
+    #: table over games (after each learning game P += (Q - P) / min(games, H)), while
+    #: Q(lambda) updates Q itself; 0: act on Q as it is updated (the paper's)
     forced_action: int = -1  #: debug: every field player runs this action (0..4), no learning
     # -- motion (spec 1, Arkin/Balch motor-schema shapes) --
     kick_threshold_deg: float = 15.0  #: kick when the aim point is this close to the heading
@@ -186,6 +189,7 @@ PRESETS = {
         "delayed_reward": 10.0,
         "immediate_reward": 1.0,
         "initial_q": 0.0,
+        "policy_average_games": 0.0,
     },
 }
 
@@ -297,6 +301,8 @@ def validate(cfg: LearnerConfig) -> None:
     need(cfg.progress_threshold >= 0,
          f"progress_threshold must be >= 0, got {cfg.progress_threshold}")
     need(cfg.touch_margin >= 0, f"touch_margin must be >= 0, got {cfg.touch_margin}")
+    need(cfg.policy_average_games >= 0,
+         f"policy_average_games must be >= 0 (0: off), got {cfg.policy_average_games}")
     need(-1 <= cfg.forced_action <= 4,
          f"forced_action must be -1 (off) or 0..4, got {cfg.forced_action}")
     need(0.0 < cfg.dribble_cone_deg < 90.0,

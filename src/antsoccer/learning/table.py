@@ -14,8 +14,12 @@ A file holds::
       "games_played": 300,
       "q": [[...], ...],                                # n_states x n_actions
       "visits": [[...], ...],                           # updates per entry (optional)
-      "probabilities": [[...], ...]                     # the normalised q, for readers
+      "policy": [[...], ...],                           # what the robots act on (optional)
+      "probabilities": [[...], ...]                     # the normalised policy, for readers
     }
+
+``policy`` is the running average of ``q`` over games that the robots act on when the
+config averages (``policy_average_games > 0``); absent otherwise (they act on ``q``).
 
 ``visits`` (how often each entry was updated; the count-based step size reads them) may
 be absent, as in files written before it existed: such a table is taken as fully visited
@@ -56,6 +60,7 @@ class ExperienceTable:
     q: np.ndarray
     games_played: int = 0
     visits: np.ndarray | None = None  #: float64[n_states, 5] updates per entry; None: unknown
+    policy: np.ndarray | None = None  #: float64[n_states, 5] the values acted on; None: q
 
     @classmethod
     def uniform(cls, config: LearnerConfig | None = None) -> ExperienceTable:
@@ -65,8 +70,13 @@ class ExperienceTable:
         return cls(config, np.full(shape, config.initial_q), 0, np.zeros(shape))
 
     @property
+    def acted(self) -> np.ndarray:
+        """The values the robots act on: the policy where the file has one, else q."""
+        return self.q if self.policy is None else self.policy
+
+    @property
     def probabilities(self) -> np.ndarray:
-        return probabilities(self.q, self.config.prob_eps)
+        return probabilities(self.acted, self.config.prob_eps)
 
     def to_dict(self) -> dict:
         cfg = self.config
@@ -85,13 +95,15 @@ class ExperienceTable:
             "q": np.asarray(self.q, dtype=np.float64).tolist(),
             **({} if self.visits is None else
                {"visits": np.asarray(self.visits, dtype=np.float64).tolist()}),
+            **({} if self.policy is None else
+               {"policy": np.asarray(self.policy, dtype=np.float64).tolist()}),
             "probabilities": self.probabilities.tolist(),
         }
 
     def save(self, path) -> Path:
         """Write atomically (temp file + os.replace). Returns the path."""
         path = Path(path)
-        if not np.all(np.isfinite(self.q)):
+        if not np.all(np.isfinite(self.acted)) or not np.all(np.isfinite(self.q)):
             raise FileFormatError("refusing to save a table with non-finite Q values")
         text = json.dumps(self.to_dict(), indent=1, allow_nan=False)
         from antsoccer.fileio import atomic_write  # keeps the umask / the old file's mode
@@ -168,7 +180,15 @@ class ExperienceTable:
                     or np.any(visits < 0):
                 raise FileFormatError(f"{where}: visits must be {expected_shape} finite counts "
                                       ">= 0")
-        table = cls(config, q, games, visits)
+        policy = None
+        if "policy" in data:
+            try:
+                policy = np.array(data["policy"], dtype=np.float64)
+            except (TypeError, ValueError):
+                raise FileFormatError(f"{where}: policy is not a table of numbers") from None
+            if list(policy.shape) != expected_shape or not np.all(np.isfinite(policy)):
+                raise FileFormatError(f"{where}: policy must be {expected_shape} finite values")
+        table = cls(config, q, games, visits, policy)
         if expect is not None:
             table.check_compatible(expect, where)
         return table

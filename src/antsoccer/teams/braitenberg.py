@@ -42,6 +42,9 @@ fmem float64:
   [F_LANES, +LT.LANES)   scratch of the team's drive commands (``learner_tick.act_all``)
   [imem[IM_OFF_Q], +S*A)        the Q table, entry s * 5 + a
   [imem[IM_OFF_N], +S*A)        visit counts of the entries (the count-based step size)
+  [imem[IM_OFF_P], +S*A)        the policy table the robots act on: the running average
+                                of Q over games (``policy_average_games``); with
+                                averaging off, IM_OFF_P is IM_OFF_Q (they act on Q)
   [imem[IM_OFF_E], +NMAX*S*A)   eligibility traces, one block of S*A per robot
   [imem[IM_OFF_RF], +NMAX*RF)   per-robot floats, [NMAX, RF] (``learner_tick.RF_*``)
 imem int64:
@@ -70,8 +73,8 @@ from antsoccer.sim.sensing import team_range, time_ms
 from antsoccer.sim.state import I_TICK
 from antsoccer.teams import learner_tick as LT
 
-LAYOUT_VERSION = 5  # 3: the visit counts after the Q table; 4: lists of live traces;
-# 5: the scratch of LT.act_all before the Q table
+LAYOUT_VERSION = 6  # 3: the visit counts after the Q table; 4: lists of live traces;
+# 5: the scratch of LT.act_all before the Q table; 6: the policy table after the counts
 N_ACT = QL.N_ACTIONS
 NMAX = MAX_TEAM_SIZE  # robots a memory can serve (any team size up to this)
 
@@ -93,7 +96,8 @@ I_TEAM = 20  # LT.TI slots: the per-team state of the tick (LT.TI_*)
 IM_ACTION_COUNT = 24  # 6 slots: decisions per action (5 = goalie, unused) this game
 IM_OFF_N = 30  # offset of the visit counts in fmem
 IM_OFF_ACTIVE = 31  # offset of the per-robot lists of live traces in imem
-I_HEADER = 32
+IM_OFF_P = 32  # offset of the policy table in fmem (IM_OFF_Q itself when not averaging)
+I_HEADER = 33
 
 # per-robot blocks: imem[IM_OFF_RI:][:NMAX * RI] and fmem[IM_OFF_RF:][:NMAX * RF], viewed
 # as [NMAX, RI] / [NMAX, RF] (slots LT.RI_* / LT.RF_*)
@@ -206,6 +210,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
     forced = imem[IM_FORCED]
     learning = imem[IM_FREEZE] == 0 and forced < 0
     q = fmem[oq:oq + sa]
+    policy = fmem[imem[IM_OFF_P]:imem[IM_OFF_P] + sa]  # what the robots act on
     visits = fmem[imem[IM_OFF_N]:imem[IM_OFF_N] + sa]
     counted = fmem[LT.L_COUNTED] != 0.0
     ri, rf, tf, ti = _blocks(fmem, imem)
@@ -230,7 +235,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
             else:
                 if eps < 0.0:
                     eps = QL.epsilon_at(fmem[LT.L_K], t_ms / 1000.0, fmem[LT.L_TAU])
-                a2, explored = QL.choose(q, s_now, N_ACT, eps, imem, IM_RNG)
+                a2, explored = QL.choose(policy, s_now, N_ACT, eps, imem, IM_RNG)
             act = ri[i, LT.RI_ACTION]
             if ri[i, LT.RI_PENDING] != 0:
                 # the reward is counted also when frozen or forced (diagnostics)
@@ -274,14 +279,15 @@ def _sizes(config: LearnerConfig):
     sa = ns * N_ACT
     off_q = F_HEADER
     off_n = off_q + sa
-    off_e = off_n + sa
+    off_p = off_n + sa
+    off_e = off_p + sa
     off_rf = off_e + NMAX * sa
     f_len = off_rf + NMAX * RF
     off_ri = I_HEADER
     off_hist = off_ri + NMAX * RI
     off_active = off_hist + NMAX * config.history_size
     i_len = off_active + NMAX * (1 + sa)
-    return off_q, off_n, off_e, off_rf, f_len, off_ri, off_hist, off_active, i_len
+    return off_q, off_n, off_p, off_e, off_rf, f_len, off_ri, off_hist, off_active, i_len
 
 
 class LearningTeam:
@@ -302,7 +308,7 @@ class LearningTeam:
         self.config = config or LearnerConfig()
         self.freeze = bool(freeze)
         self.games_played = 0
-        (off_q, off_n, off_e, off_rf, f_len, off_ri, off_hist, off_active,
+        (off_q, off_n, off_p, off_e, off_rf, f_len, off_ri, off_hist, off_active,
          i_len) = _sizes(self.config)
         self.fmem = np.zeros(f_len)
         self.imem = np.zeros(i_len, np.int64)
@@ -316,6 +322,7 @@ class LearningTeam:
         im[IM_NMAX] = NMAX
         im[IM_OFF_Q] = off_q
         im[IM_OFF_N] = off_n
+        im[IM_OFF_P] = off_p if c.policy_average_games > 0 else off_q
         im[IM_OFF_E] = off_e
         im[IM_OFF_RF] = off_rf
         im[IM_OFF_RI] = off_ri
@@ -324,6 +331,7 @@ class LearningTeam:
         self.fmem[: LT.LP] = LT.learner_params(c)  # the team's clock: ms of game time
         QL.seed_rng(self.imem, IM_RNG, 0)
         self.table[:] = c.initial_q
+        self.policy[:] = c.initial_q
         if table is not None:
             self.set_table(table)
 
@@ -344,20 +352,37 @@ class LearningTeam:
             self.config.n_states, N_ACT)
 
     @property
+    def policy(self) -> np.ndarray:
+        """Live view of the values the robots act on, float64[n_states, 5]: the running
+        average of :attr:`table` over games (``policy_average_games``), or the table
+        itself when averaging is off."""
+        off = int(self.imem[IM_OFF_P])
+        return self.fmem[off: off + self.config.n_states * N_ACT].reshape(
+            self.config.n_states, N_ACT)
+
+    @property
+    def averaging(self) -> bool:
+        return self.config.policy_average_games > 0
+
+    @property
     def probabilities(self) -> np.ndarray:
-        return QL.probabilities(self.table, self.config.prob_eps)
+        """The normalised values of :attr:`policy` (what the robots act on)."""
+        return QL.probabilities(self.policy, self.config.prob_eps)
 
     def experience_table(self) -> ExperienceTable:
         return ExperienceTable(self.config, self.table.copy(), self.games_played,
-                               self.visits.copy())
+                               self.visits.copy(),
+                               self.policy.copy() if self.averaging else None)
 
     def set_table(self, table) -> None:
         if isinstance(table, (str, bytes)) or hasattr(table, "__fspath__"):
             table = ExperienceTable.load(table, expect=self.config)
+        policy = None
         if isinstance(table, ExperienceTable):
             table.check_compatible(self.config)
             self.games_played = table.games_played
             q = table.q
+            policy = table.policy
             self.visits[:] = UNKNOWN_VISITS if table.visits is None else table.visits
         else:
             q = np.asarray(table, dtype=np.float64)
@@ -365,6 +390,8 @@ class LearningTeam:
             raise ConfigError(f"table shape {q.shape} does not fit GD {self.config.gd} "
                               f"(expected {(self.config.n_states, N_ACT)})")
         self.table[:] = q
+        if self.averaging:  # a table without a policy: the robots start acting on Q
+            self.policy[:] = q if policy is None else policy
 
     def save(self, path):
         return self.experience_table().save(path)
@@ -396,10 +423,15 @@ class LearningTeam:
         return self.fmem, self.imem
 
     def game_done(self) -> None:
-        """Count one game played with :meth:`memory` (not when frozen or forced)."""
+        """Count one game played with :meth:`memory` (not when frozen or forced), and move
+        the policy towards the table: P += (Q - P) / min(games, H) (a plain average over
+        the first H games, then an exponential one over about H games)."""
         if not self.freeze and self.config.forced_action < 0:
             self.games_played += 1
             self.imem[IM_GAMES] = self.games_played
+            if self.averaging:
+                step = 1.0 / min(self.games_played, self.config.policy_average_games)
+                self.policy[:] += step * (self.table - self.policy)
 
     def stats(self) -> dict:
         """Counters of the last game (decisions, explorations, updates, rewards)."""
