@@ -119,6 +119,34 @@ def test_memory_layout_is_self_describing():
     assert np.shares_memory(team.table, team.fmem)
 
 
+def test_averaged_policy_follows_the_running_average_and_is_what_the_robots_act_on(tmp_path):
+    """With policy_average_games = H the robots act on P, and after each learning game
+    P += (Q - P) / min(games, H): the plain mean of the tables after games 1..H first."""
+    cfg = LearnerConfig(policy_average_games=2.0)
+    team = B.LearningTeam(cfg)
+    assert team.averaging and not np.shares_memory(team.policy, team.table)
+    after = []
+    for s in range(3):
+        play_game(team, "null", seed=s)
+        after.append(team.table.copy())
+    expected = after[0]
+    for q in after[1:]:
+        expected = expected + 0.5 * (q - expected)
+    np.testing.assert_allclose(team.policy, expected, rtol=0, atol=1e-12)
+    assert not np.array_equal(team.policy, team.table)
+    # the file keeps both; loading it acts on the policy, a frozen copy on the same games
+    back = B.LearningTeam.from_file(team.save(tmp_path / "p.json"))
+    assert np.array_equal(back.policy, team.policy) and np.array_equal(back.table, team.table)
+    plain = B.LearningTeam(LearnerConfig(), table=team.policy.copy(), freeze=True)
+    frozen = B.LearningTeam(cfg, freeze=True)
+    frozen.set_table(team.experience_table())
+    a, b = play_game(plain, "brian", seed=9), play_game(frozen, "brian", seed=9)
+    assert (a.west_goals, a.east_goals) == (b.west_goals, b.east_goals)
+    # averaging off: the robots act on Q itself (the paper's)
+    off = B.LearningTeam()
+    assert not off.averaging and np.shares_memory(off.policy, off.table)
+
+
 # -- it learns (statistical, seeded) ------------------------------------------------------
 
 

@@ -28,6 +28,7 @@ from antsoccer.envs import _deps  # noqa: E402
 from antsoccer.envs.gym_env import SoccerEnv, SoccerVectorEnv  # noqa: E402
 from antsoccer.envs.tabular import TabularAgent  # noqa: E402
 from antsoccer.errors import ConfigError, UnknownTeamError  # noqa: E402
+from antsoccer.learning.config import LearnerConfig  # noqa: E402
 from antsoccer.learning.score import score_rate  # noqa: E402
 from antsoccer.match import Game  # noqa: E402
 from antsoccer.teams.braitenberg import LearningTeam  # noqa: E402
@@ -172,6 +173,18 @@ def test_env_with_tabular_learner_replays_learning(side):
         assert agent.play(env, seed) == (own, opp)
         np.testing.assert_array_equal(agent.table, team.table)
     assert np.abs(agent.table).sum() > 0  # it did learn something
+
+
+def test_env_with_tabular_learner_replays_learning_with_an_averaged_policy():
+    """The same with the robots acting on the running average of Q (policy_average_games)."""
+    cfg = LearnerConfig(policy_average_games=2.0)
+    env = E.soccer_parallel_env(opponent="brian", side="west", decision="learner")
+    team, agent = LearningTeam(cfg), TabularAgent(cfg)
+    for seed in range(3):
+        r = play_game(team, "brian", seed=seed)
+        assert agent.play(env, seed) == (r.west_goals, r.east_goals)
+        np.testing.assert_array_equal(agent.table, team.table)
+        np.testing.assert_array_equal(agent.policy.reshape(team.policy.shape), team.policy)
 
 
 def test_goal_rewards_add_up_to_the_goal_difference():
