@@ -119,8 +119,8 @@ def test_memory_layout_is_self_describing():
     assert np.shares_memory(team.table, team.fmem)
 
 
-def test_averaged_policy_follows_the_running_average_and_is_what_the_robots_act_on(tmp_path):
-    """With policy_average_games = H the robots act on P, and after each learning game
+def test_averaged_policy_follows_the_running_average_and_is_what_a_frozen_team_plays(tmp_path):
+    """With policy_average_games = H a frozen team plays P, and after each learning game
     P += (Q - P) / min(games, H): the plain mean of the tables after games 1..H first."""
     cfg = LearnerConfig(policy_average_games=2.0)
     team = B.LearningTeam(cfg)

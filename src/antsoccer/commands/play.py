@@ -14,8 +14,12 @@ from antsoccer.commands.common import (
     seed_argument,
     team_module_argument,
 )
+from antsoccer.errors import ConfigError
 from antsoccer.fileio import check_output_file
+from antsoccer.learning.table import ExperienceTable
 from antsoccer.match import Game, sized_config
+from antsoccer.teams.braitenberg import frozen_team
+from antsoccer.teams.dispatch import BRAITENBERG
 from antsoccer.teams.registry import get_team
 
 NAME = "play"
@@ -30,9 +34,22 @@ def add_arguments(p) -> None:
     seed_argument(p, "seed of the first game, 0..2**63-1; game i uses seed+i (default 0)")
     add_match_arguments(p)
     team_module_argument(p)
+    p.add_argument("--table", metavar="FILE", default=None,
+                   help="the learning team (braitenberg) plays this experience table, frozen "
+                        "and greedy, instead of the packaged one")
     p.add_argument("--record", metavar="FILE", default=None,
                    help="record the game to FILE (.npz); with several games, FILE-<i>.npz")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of text")
+
+
+def learner_table(path, west, east) -> ExperienceTable | None:
+    """The --table file, read and checked before any game (None without --table)."""
+    if path is None:
+        return None
+    if BRAITENBERG not in (west.team_id, east.team_id):
+        raise ConfigError(f"--table is for the learning team (braitenberg); neither "
+                          f"{west.name} nor {east.name} plays a table")
+    return ExperienceTable.load(path)
 
 
 def record_path(base: str, i: int, n: int) -> Path:
@@ -65,12 +82,17 @@ def run(args) -> int:
         for i in range(args.games):
             check_output_file(record_path(args.record, i, args.games), "--record",
                               make_folder=True)
+    table = learner_table(args.table, west, east)
     games = []
     with progress(not args.json and args.games > 1) as bar:
         task = bar.add_task(f"{west.name} vs {east.name}", total=args.games)
         for i in range(args.games):
             seed = args.seed + i
-            result = Game(west.name, east.name, seed, cfg).run(record=bool(args.record))
+            memories = tuple(None if table is None or spec.team_id != BRAITENBERG
+                             else frozen_team(table).memory(cfg, s, seed)
+                             for s, spec in enumerate((west, east)))
+            result = Game(west.name, east.name, seed, cfg, memories=memories).run(
+                record=bool(args.record))
             if args.record:
                 path = result.recording.save(record_path(args.record, i, args.games))
             games.append(result.to_dict())

@@ -117,6 +117,20 @@ def run(args) -> int:
             print(f"  {st['opponent']:<10} score-rate first {k} games "
                   f"{sum(first) / n:+.2f}  last {k} games {sum(last) / n:+.2f}  "
                   f"({n} seed{'s' if n != 1 else ''})")
-    for g in summary["goals"]:
-        print(f"  goal {g['claim']}: {g['holds']}")
+    box, fresh = summary["packaged_vs_brian"], summary["fresh_vs_brian"]
+    if box["games"]:
+        print(f"  frozen v BrianTeam on {box['games']} evaluation games: the trained team in "
+              f"the box (braitenberg) {box['mean_score_rate']:+.2f}, this run's tables "
+              f"{fresh['mean_score_rate']:+.2f}")
+    if summary["unseen"]:
+        better = sum(u["tables"] >= u["always_attack"] for u in summary["unseen"])
+        print(f"  against {len(summary['unseen'])} teams never trained on: the tables score "
+              f"at least what everyone-always-attacks does against {better} (report.md)")
+    if cfg.resolves_goals:
+        for g in summary["goals"]:
+            print(f"  goal {g['claim']}: {g['holds']}")
+    else:
+        print(f"  the learning goals are measured in report.md but not judged at this size "
+              f"({cfg.seeds} seeds x {cfg.games_per_stage} games); `antsoccer reproduce "
+              f"--seeds 8` (300 games a stage, about 5 minutes on 2 cores) resolves them")
     return 0

@@ -36,7 +36,8 @@ class TabularAgent:
         self.visits = np.zeros(c.n_states * N_ACT)
         if table is not None:
             self.q[:] = np.asarray(table, dtype=np.float64).ravel()
-        #: the values acted on: Q itself, or its running average over games (as the team)
+        #: the values a frozen agent acts on: Q itself, or its running average over games
+        #: (as the team: a learning agent acts on Q)
         self.policy = self.q.copy() if c.policy_average_games > 0 else self.q
         self.rng = np.zeros(1, np.int64)
         self.games_played = 0
@@ -100,7 +101,7 @@ class TabularAgent:
                 if not infos[a]["deciding"]:
                     continue
                 s = int(obs[a])
-                a2, _ = QL.choose(self.policy, s, N_ACT, eps, self.rng, 0)
+                a2, _ = QL.choose(self.q if learning else self.policy, s, N_ACT, eps, self.rng, 0)
                 if learning:
                     if pending[i]:
                         QL.watkins_update(self.q, traces[i], s_prev[i], a_prev[i],

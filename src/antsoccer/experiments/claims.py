@@ -152,6 +152,14 @@ def goal_claims(rows: list[dict], stages, frozen_rows: list[dict], head: int = 3
     return out
 
 
+def unresolved_at_size(claim: Claim, note: str) -> Claim:
+    """The claim as measured, its verdict replaced by ``note``: a run smaller than the
+    goals' definition shows the figures without judging them."""
+    if claim.verdict.startswith("not measured"):
+        return claim
+    return Claim(claim.key, claim.stage, claim.claim, claim.measured, note)
+
+
 def claims_table(claims: list[Claim]) -> list[str]:
     """Markdown lines of the goals table."""
     lines = ["| | stage | claim | measured | holds? |", "|---|---|---|---|---|"]

@@ -18,6 +18,8 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
 from antsoccer import __version__
 from antsoccer.errors import ConfigError
 from antsoccer.experiments import analysis as A
@@ -26,11 +28,28 @@ from antsoccer.experiments.curriculum import PAPER_STAGES, UnitSpec, game_seed
 from antsoccer.experiments.figures import figure5, formation_figure
 from antsoccer.experiments.runner import make_executor, run_units
 from antsoccer.experiments.store import ResultsStore
+from antsoccer.learning.score import score_rate
 
 PAPER = "paper"
 CARRY_GAMES = 30  # games of the fresh-table baselines (and of the carry-over comparison)
 FROZEN = "frozen/brian"  #: the frozen evaluation of the table after the BrianTeam stage
 EVAL_SEED_OFFSET = 10**6  #: evaluation game i has seed EVAL_SEED_OFFSET + i (every unit)
+UNSEEN = "frozen/unseen"  #: the same tables against every team the curriculum never meets
+ATTACK = "attack/unseen"  #: "everyone always attacks" on the same games (one unit)
+UNSEEN_SEED_OFFSET = 2 * 10**6  #: their game i has seed UNSEEN_SEED_OFFSET + i
+#: what a run needs to resolve the learning goals: their definition's seeds and games
+GOAL_SEEDS, GOAL_GAMES, GOAL_EVAL_GAMES = 8, 300, 50
+
+
+def unseen_teams(opponents) -> tuple[str, ...]:
+    """Every compiled registry team a curriculum over ``opponents`` never plays, in team-id
+    order (the classic teams, then the TeamBots ladder), the learning team excepted."""
+    from antsoccer.teams.dispatch import BRAITENBERG
+    from antsoccer.teams.registry import all_teams
+
+    teams = [t for t in all_teams() if t.team_id >= 0 and t.team_id != BRAITENBERG
+             and t.robots is None and t.name not in opponents and t.name != "null"]
+    return tuple(t.name for t in sorted(teams, key=lambda t: t.team_id))
 
 
 @dataclass(frozen=True)
@@ -41,10 +60,35 @@ class ReproduceConfig:
     learner: tuple = ()  #: (NAME=VALUE, ...) changes to the learner's defaults
     opponents: tuple = tuple(o for o, _ in PAPER_STAGES)
     eval_games: int = 50  #: frozen evaluation games after the BrianTeam stage (per seed)
+    unseen_games: int = 30  #: frozen games against each team never trained on (per seed)
 
     @classmethod
     def quick(cls, seeds: int | None = None) -> ReproduceConfig:
-        return cls(seeds=seeds or 4, games_per_stage=150, eval_games=20)
+        return cls(seeds=seeds or 4, games_per_stage=150, eval_games=20, unseen_games=10)
+
+    @property
+    def resolves_goals(self) -> bool:
+        """Whether the run has the size the learning goals are defined at."""
+        return (self.seeds >= GOAL_SEEDS and self.games_per_stage >= GOAL_GAMES
+                and self.eval_games >= GOAL_EVAL_GAMES)
+
+    def unseen_specs(self) -> tuple[UnitSpec, UnitSpec] | None:
+        """(the frozen tables, everyone always attacks) against every team never trained
+        on, or None without a BrianTeam stage."""
+        from antsoccer.learning.config import LearnerConfig
+
+        teams = unseen_teams(self.opponents)
+        if "brian" not in self.opponents or not teams or not self.unseen_games:
+            return None
+        greedy = LearnerConfig().with_params([*self.learner, "K=0"])
+        stages = tuple((o, self.unseen_games) for o in teams)
+        frozen = UnitSpec(stages=stages, length_s=self.length_s, learner=greedy.to_dict(),
+                          freeze=True, seed_offset=UNSEEN_SEED_OFFSET,
+                          start_from=(PAPER, self.opponents.index("brian")))
+        attack = UnitSpec(stages=stages, length_s=self.length_s,
+                          learner=greedy.with_(forced_action=0).to_dict(), freeze=True,
+                          seed_offset=UNSEEN_SEED_OFFSET)
+        return frozen, attack
 
     def unit_spec(self) -> UnitSpec:
         from antsoccer.learning.config import LearnerConfig
@@ -79,11 +123,19 @@ class ReproduceConfig:
         if frozen is not None:
             self.check_eval_seeds(units)
             units += [(FROZEN, s, frozen) for s in range(self.seeds)]
+        unseen = self.unseen_specs()
+        if unseen is not None:
+            units += [(UNSEEN, s, unseen[0]) for s in range(self.seeds)]
+            units.append((ATTACK, 0, unseen[1]))
         return units
 
     def check_eval_seeds(self, units) -> None:
         """The evaluation seeds are never a training game's seed (a ConfigError if so)."""
         evals = set(range(EVAL_SEED_OFFSET, EVAL_SEED_OFFSET + self.eval_games))
+        unseen = self.unseen_specs()
+        if unseen is not None:
+            evals |= set(range(UNSEEN_SEED_OFFSET,
+                               UNSEEN_SEED_OFFSET + unseen[0].total_games))
         for combo, seed, spec in units:
             clash = evals.intersection(game_seed(combo, seed, i)
                                        for i in range(spec.total_games))
@@ -99,6 +151,9 @@ class ReproduceConfig:
         frozen = self.frozen_spec()
         if frozen is not None:
             d["frozen"] = frozen.to_dict()
+        unseen = self.unseen_specs()
+        if unseen is not None:
+            d["unseen"] = unseen[0].to_dict()
         return d
 
 
@@ -125,6 +180,10 @@ def write_outputs(store: ResultsStore, out: Path, cfg: ReproduceConfig, wall: fl
     formation_figure(formations, stages, out / "formation.png")
     stats = [A.stage_stats(rows, s) for s in range(len(stages))]
     goals = C.goal_claims(rows, stages, frozen)
+    if not cfg.resolves_goals:
+        goals = [C.unresolved_at_size(c, size_note(cfg)) for c in goals]
+    unseen = unseen_rows(store.games(UNSEEN), store.games(ATTACK))
+    boxed = packaged_vs_brian(cfg) if frozen else []
     units_wall = {f"{c}/{s}": w for c, s, status, w in store.units() if c == PAPER}
     summary = {
         "package_version": __version__,
@@ -138,6 +197,13 @@ def write_outputs(store: ResultsStore, out: Path, cfg: ReproduceConfig, wall: fl
         "goals": [{"claim": f"({c.key}) {c.stage}: {c.claim}", "measured": c.measured,
                    "holds": c.verdict} for c in goals],
         "recordings": [p.relative_to(out).as_posix() for p in store.recordings()],
+        "unseen": [{"opponent": o, "tables": iv.mean, "low": iv.low, "high": iv.high,
+                    "worst_seed": worst, "always_attack": att}
+                   for o, iv, worst, att in unseen],
+        "packaged_vs_brian": {"games": len(boxed),
+                              "mean_score_rate": float(np.mean(boxed)) if boxed else None},
+        "fresh_vs_brian": {"mean_score_rate": float(np.mean(A.column(frozen, "score_rate")))
+                           if frozen else None},
     }
     for s, (opp, games) in enumerate(stages):
         per_seed = []
@@ -160,8 +226,47 @@ def write_outputs(store: ResultsStore, out: Path, cfg: ReproduceConfig, wall: fl
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     (out / "report.md").write_text(report_text(cfg, stages, stats, rows, fresh, formations,
                                                wall, workers, executor, goals,
-                                               len(summary["recordings"])))
+                                               len(summary["recordings"]), unseen, boxed,
+                                               frozen))
     return summary
+
+
+def size_note(cfg: ReproduceConfig) -> str:
+    """What a run too small for the learning goals says instead of a verdict."""
+    return (f"not at this size ({_seeds(cfg.seeds)}, {cfg.games_per_stage} games a stage, "
+            f"{cfg.eval_games} evaluation games; the goals are defined at {GOAL_SEEDS} seeds, "
+            f"{GOAL_GAMES} games and {GOAL_EVAL_GAMES}): `antsoccer reproduce --seeds 8` "
+            "resolves it")
+
+
+def unseen_rows(rows: list[dict], attack: list[dict]):
+    """[(opponent, Interval over seeds of the frozen tables' mean score-rate, worst seed's
+    mean, everyone-always-attacks' mean on the same games)] in stage order."""
+    out = []
+    for opp in dict.fromkeys(r["opponent"] for r in rows):
+        by_seed: dict[int, list[float]] = {}
+        for r in rows:
+            if r["opponent"] == opp:
+                by_seed.setdefault(r["seed"], []).append(r["score_rate"])
+        means = [float(np.mean(v)) for v in by_seed.values()]
+        att = [r["score_rate"] for r in attack if r["opponent"] == opp]
+        out.append((opp, A.Interval.of(means), min(means),
+                    float(np.mean(att)) if att else float("nan")))
+    return out
+
+
+def packaged_vs_brian(cfg: ReproduceConfig) -> list[float]:
+    """The trained team in the box (``braitenberg``: the packaged table, frozen and greedy)
+    against BrianTeam on the run's evaluation games: their score-rates."""
+    from antsoccer.config import MatchConfig, RulesConfig
+    from antsoccer.match import Game
+
+    match = MatchConfig(rules=RulesConfig(length_s=cfg.length_s))
+    out = []
+    for i in range(cfg.eval_games):
+        r = Game("braitenberg", "brian", EVAL_SEED_OFFSET + i, match).run()
+        out.append(score_rate(r.west_goals, r.east_goals))
+    return out
 
 
 def _verdict(iv: A.Interval, sign: int = +1) -> str:
@@ -189,7 +294,7 @@ SCORE_RATE_DEFINITION = (
 
 
 def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, executor,
-                goals=(), n_recordings: int = 0) -> str:
+                goals=(), n_recordings: int = 0, unseen=(), boxed=(), frozen=()) -> str:
     L = []
     L.append("# Soccer Without Intelligence: reproduction report\n")
     changes = ", ".join(cfg.learner) or ("none (the project's defaults; --param preset=paper"
@@ -209,7 +314,7 @@ def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, exec
              "verdicts of small runs with that in mind.\n")
     L.append("![Figure 5](figure5.png)\n")
     if goals:
-        L.append("## The learning goals (issue 11)\n")
+        L.append("## The learning goals\n")
         if any(c.key.startswith("c") and c.measured for c in goals):
             L.append(f"(c) plays the table each seed had at the end of the BrianTeam stage, "
                      f"frozen (no learning) and greedy (K = 0: no exploration), "
@@ -218,6 +323,32 @@ def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, exec
                      "game uses; its games are the store's unit "
                      f"\"{FROZEN}\".\n")
         L.extend(C.claims_table(list(goals)))
+        L.append("")
+    if boxed:
+        fresh_means = {}
+        for r in frozen:
+            fresh_means.setdefault(r["seed"], []).append(r["score_rate"])
+        fr = A.Interval.of([np.mean(v) for v in fresh_means.values()])
+        box = A.Interval.of(boxed)
+        L.append("## The trained team in the box\n")
+        L.append(f"`braitenberg` plays the packaged table (trained once by the default "
+                 f"curriculum, frozen and greedy) against BrianTeam on the same "
+                 f"{len(boxed)} evaluation games: mean score-rate {box.text('{:+.2f}')} "
+                 f"(interval over games); this run's freshly trained tables, frozen the same "
+                 f"way: {fr.text('{:+.2f}')} (interval over seeds).\n")
+    if unseen:
+        L.append("## Against teams it never trained on\n")
+        L.append(f"The tables after the BrianTeam stage, frozen and greedy, against every "
+                 f"built-in team the curriculum never plays ({cfg.unseen_games} games each, "
+                 f"seeds {UNSEEN_SEED_OFFSET} + i), beside everyone always attacking on the "
+                 "same games (the unit \"attack/unseen\").\n")
+        L.append("| opponent | frozen tables (interval over seeds) | worst seed | everyone "
+                 "always attacks | tables at least as good? |")
+        L.append("|---|---|---|---|---|")
+        for opp, iv, worst, att in unseen:
+            verdict = C.above(iv, att) if att == att else "not measured"
+            L.append(f"| {opp} | {iv.text('{:+.2f}')} | {worst:+.2f} | {att:+.2f} | "
+                     f"{verdict} |")
         L.append("")
     L.append("## The paper's claims beside our measurements\n")
     L.append("| stage | claim | measured | holds? |")

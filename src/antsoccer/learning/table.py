@@ -14,12 +14,14 @@ A file holds::
       "games_played": 300,
       "q": [[...], ...],                                # n_states x n_actions
       "visits": [[...], ...],                           # updates per entry (optional)
-      "policy": [[...], ...],                           # what the robots act on (optional)
-      "probabilities": [[...], ...]                     # the normalised policy, for readers
+      "policy": [[...], ...],                           # what a frozen team plays (optional)
+      "probabilities": [[...], ...],                    # the normalised policy, for readers
+      "provenance": {...}                               # how it was made (optional)
     }
 
-``policy`` is the running average of ``q`` over games that the robots act on when the
-config averages (``policy_average_games > 0``); absent otherwise (they act on ``q``).
+``policy`` is the running average of ``q`` over games, kept when the config averages
+(``policy_average_games > 0``): learning, the robots act on ``q``; frozen, on ``policy``.
+Absent otherwise (a frozen team plays ``q``).
 
 ``visits`` (how often each entry was updated; the count-based step size reads them) may
 be absent, as in files written before it existed: such a table is taken as fully visited
@@ -60,7 +62,8 @@ class ExperienceTable:
     q: np.ndarray
     games_played: int = 0
     visits: np.ndarray | None = None  #: float64[n_states, 5] updates per entry; None: unknown
-    policy: np.ndarray | None = None  #: float64[n_states, 5] the values acted on; None: q
+    policy: np.ndarray | None = None  #: float64[n_states, 5] what a frozen team plays; None: q
+    provenance: dict | None = None  #: free-form: command, seeds, games, package version
 
     @classmethod
     def uniform(cls, config: LearnerConfig | None = None) -> ExperienceTable:
@@ -71,7 +74,7 @@ class ExperienceTable:
 
     @property
     def acted(self) -> np.ndarray:
-        """The values the robots act on: the policy where the file has one, else q."""
+        """The values a frozen team plays: the policy where the file has one, else q."""
         return self.q if self.policy is None else self.policy
 
     @property
@@ -98,6 +101,7 @@ class ExperienceTable:
             **({} if self.policy is None else
                {"policy": np.asarray(self.policy, dtype=np.float64).tolist()}),
             "probabilities": self.probabilities.tolist(),
+            **({} if self.provenance is None else {"provenance": self.provenance}),
         }
 
     def save(self, path) -> Path:
@@ -188,7 +192,10 @@ class ExperienceTable:
                 raise FileFormatError(f"{where}: policy is not a table of numbers") from None
             if list(policy.shape) != expected_shape or not np.all(np.isfinite(policy)):
                 raise FileFormatError(f"{where}: policy must be {expected_shape} finite values")
-        table = cls(config, q, games, visits, policy)
+        provenance = data.get("provenance")
+        if provenance is not None and not isinstance(provenance, dict):
+            raise FileFormatError(f"{where}: provenance must be a JSON object")
+        table = cls(config, q, games, visits, policy, provenance)
         if expect is not None:
             table.check_compatible(expect, where)
         return table

@@ -42,9 +42,9 @@ fmem float64:
   [F_LANES, +LT.LANES)   scratch of the team's drive commands (``learner_tick.act_all``)
   [imem[IM_OFF_Q], +S*A)        the Q table, entry s * 5 + a
   [imem[IM_OFF_N], +S*A)        visit counts of the entries (the count-based step size)
-  [imem[IM_OFF_P], +S*A)        the policy table the robots act on: the running average
-                                of Q over games (``policy_average_games``); with
-                                averaging off, IM_OFF_P is IM_OFF_Q (they act on Q)
+  [imem[IM_OFF_P], +S*A)        the table the robots act on: Q itself while learning; the
+                                running average P of Q over games when frozen (stored
+                                after the visit counts when ``policy_average_games`` > 0)
   [imem[IM_OFF_E], +NMAX*S*A)   eligibility traces, one block of S*A per robot
   [imem[IM_OFF_RF], +NMAX*RF)   per-robot floats, [NMAX, RF] (``learner_tick.RF_*``)
 imem int64:
@@ -67,6 +67,7 @@ from antsoccer.config import MAX_TEAM_SIZE
 from antsoccer.errors import ConfigError
 from antsoccer.learning import qlambda as QL
 from antsoccer.learning.config import LearnerConfig
+from antsoccer.learning.packaged import packaged_table
 from antsoccer.learning.rewards import apply_delayed, apply_delayed_once, history_push
 from antsoccer.learning.table import UNKNOWN_VISITS, ExperienceTable
 from antsoccer.sim.sensing import team_range, time_ms
@@ -96,7 +97,7 @@ I_TEAM = 20  # LT.TI slots: the per-team state of the tick (LT.TI_*)
 IM_ACTION_COUNT = 24  # 6 slots: decisions per action (5 = goalie, unused) this game
 IM_OFF_N = 30  # offset of the visit counts in fmem
 IM_OFF_ACTIVE = 31  # offset of the per-robot lists of live traces in imem
-IM_OFF_P = 32  # offset of the policy table in fmem (IM_OFF_Q itself when not averaging)
+IM_OFF_P = 32  # offset in fmem of the table the robots act on (set by LearningTeam.memory)
 I_HEADER = 33
 
 # per-robot blocks: imem[IM_OFF_RI:][:NMAX * RI] and fmem[IM_OFF_RF:][:NMAX * RF], viewed
@@ -322,7 +323,8 @@ class LearningTeam:
         im[IM_NMAX] = NMAX
         im[IM_OFF_Q] = off_q
         im[IM_OFF_N] = off_n
-        im[IM_OFF_P] = off_p if c.policy_average_games > 0 else off_q
+        self._off_p = off_p if c.policy_average_games > 0 else off_q
+        im[IM_OFF_P] = off_q  # a learning team acts on Q; a frozen one on P (memory())
         im[IM_OFF_E] = off_e
         im[IM_OFF_RF] = off_rf
         im[IM_OFF_RI] = off_ri
@@ -353,10 +355,10 @@ class LearningTeam:
 
     @property
     def policy(self) -> np.ndarray:
-        """Live view of the values the robots act on, float64[n_states, 5]: the running
-        average of :attr:`table` over games (``policy_average_games``), or the table
-        itself when averaging is off."""
-        off = int(self.imem[IM_OFF_P])
+        """Live view of the values the team fields, float64[n_states, 5]: the running
+        average of :attr:`table` over games (``policy_average_games``; what a frozen team
+        acts on), or the table itself when averaging is off."""
+        off = self._off_p
         return self.fmem[off: off + self.config.n_states * N_ACT].reshape(
             self.config.n_states, N_ACT)
 
@@ -416,6 +418,9 @@ class LearningTeam:
             if n > NMAX:
                 raise ConfigError(f"the learning team supports at most {NMAX} robots, got {n}")
         self.imem[IM_FREEZE] = 1 if self.freeze else 0
+        # learning, the robots act on Q (the paper's on-policy Q(lambda)); frozen, on the
+        # running average P when there is one: the average is what the team fields
+        self.imem[IM_OFF_P] = self._off_p if self.freeze else self.imem[IM_OFF_Q]
         self.imem[IM_FORCED] = self.config.forced_action
         self.imem[IM_GAMES] = self.games_played
         QL.seed_rng(self.imem, IM_RNG, int(seed) * 2 + int(side))
@@ -452,8 +457,31 @@ class LearningTeam:
         }
 
 
+def frozen_team(table: ExperienceTable) -> LearningTeam:
+    """The team that plays ``table`` as evaluated: greedy (K = 0) on the values its robots
+    act on (:attr:`ExperienceTable.acted`), no learning."""
+    return LearningTeam(frozen_config(table.config), table.acted, freeze=True)
+
+
+def frozen_config(config: LearnerConfig) -> LearnerConfig:
+    return config.with_(exploration_k=0.0, policy_average_games=0.0)
+
+
+@lru_cache(maxsize=1)
+def _packaged() -> tuple[LearnerConfig, np.ndarray]:
+    table = packaged_table()
+    return frozen_config(table.config), table.acted
+
+
 def make_memory(cfg, side: int, seed: int):
-    """Registry hook: a fresh learner (uniform table, default config) for one game."""
+    """Registry hook of ``braitenberg``: the packaged trained table, frozen and greedy."""
+    config, acted = _packaged()
+    return LearningTeam(config, acted, freeze=True).memory(cfg, side, seed)
+
+
+def make_fresh_memory(cfg, side: int, seed: int):
+    """Registry hook of ``braitenberg-fresh``: a fresh learner (uniform table, default
+    config) for one game, learning online."""
     return LearningTeam(_default_config()).memory(cfg, side, seed)
 
 

@@ -107,9 +107,13 @@ register(TeamSpec("brian", "BrianTeam: homogeneous dribblers that shoot from nea
                   dispatch.BRIAN, aliases=("brianteam",)))
 register(TeamSpec("aik", "AIKHomoG: attackers with free-direction aiming, force-field supporters",
                   dispatch.AIK, aliases=("aikhomog",), make_memory=aik.make_memory))
-register(TeamSpec("braitenberg", "the paper's learning team: force-field actions chosen by "
-                  "Q(lambda) (fresh uniform table unless trained)", dispatch.BRAITENBERG,
-                  aliases=("braitenbergteam", "learner"), make_memory=braitenberg.make_memory))
+register(TeamSpec("braitenberg", "the paper's learning team, trained: the packaged table "
+                  "(default curriculum), frozen and greedy", dispatch.BRAITENBERG,
+                  aliases=("braitenbergteam", "learner", "trained"),
+                  make_memory=braitenberg.make_memory))
+register(TeamSpec("braitenberg-fresh", "the paper's learning team from a fresh uniform table, "
+                  "learning online within each game", dispatch.BRAITENBERG,
+                  aliases=("fresh",), make_memory=braitenberg.make_fresh_memory))
 register(TeamSpec("market", "MarketTeam: market-driven roles (attacker, defender, two "
                   "supporters, goalie) on GA-tuned force fields", dispatch.MARKET,
                   aliases=("marketteam",), make_memory=market.make_memory))
