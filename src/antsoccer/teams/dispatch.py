@@ -30,6 +30,7 @@ from antsoccer.teams import (
     null,
     permhomog,
     schema_demo,
+    schemanewhetero,
 )
 
 EMPTY, NULL, GOTOBALL = 0, 1, 2
@@ -43,7 +44,8 @@ _KERNELS = {NULL: null.decide, GOTOBALL: gotoball.decide, BASIC: basic.decide,
             SCHEMA: schema_demo.decide, BRIAN: brian.decide, AIK: aik.decide,
             MARKET: market.decide, BRAITENBERG: braitenberg.decide,
             LONEFORWARDTEAMHOMOG: loneforwardteamhomog.decide, PERMHOMOG: permhomog.decide,
-            FEMMEBOTSHETEROG: femmebotsheterog.decide}
+            FEMMEBOTSHETEROG: femmebotsheterog.decide,
+            SCHEMANEWHETERO: schemanewhetero.decide}
 #: each team id's kernel, inlined where the id is a compile-time constant (the same Python
 #: function compiled into the caller: the kernels themselves stay ordinary functions, so
 #: a loop over run-time ids calls them, as before, instead of compiling nine bodies in)

@@ -16,6 +16,7 @@ from antsoccer.teams import (
     market,
     permhomog,
     schema_demo,
+    schemanewhetero,
 )
 
 
@@ -119,3 +120,6 @@ register(TeamSpec("permhomog", "PermHomoG: five tactical spots round the ball, a
 register(TeamSpec("femmebotsheterog", "FemmeBotsHeteroG: fixed roles (goalkeeper, defender, "
                   "centre, two attackers at fixed posts) steering one persistent vector each",
                   dispatch.FEMMEBOTSHETEROG, make_memory=femmebotsheterog.make_memory))
+register(TeamSpec("schemanewhetero", "SchemaNewHetero: SchemaDemo with a 3-bit state (behind, "
+                  "closest, ball inside me) and a goalie; dribbles downfield in state 7",
+                  dispatch.SCHEMANEWHETERO, make_memory=schemanewhetero.make_memory))

@@ -163,36 +163,40 @@ def avoid_mates_sc(st, ph, k, sphere, safety, pairs, n_pairs):
 
 
 @njit(cache=True, inline="always")
-def steer_sc(st, ph, k, pairs, n_pairs):
-    """:func:`steer`, bit for bit, computing only the angles that are read (``x if r > 0
-    else old`` keeps TeamBots' zero-length rule), sensing teammates only where Avoid reads
-    them (opponents never), and reusing sines and cosines where Clay's rebuilt angles come
-    out the same (see :mod:`antsoccer.behaviors.clay`), with the teammates' surface
-    vectors of :func:`~antsoccer.sim.sensing.team_surfaces` (n_pairs = 0: sensed here)."""
-    bx, by = ego_ball_xy(st, k)
-    ogx, ogy = ego_our_goal_xy(st, ph, k)
-    tgx, tgy = ego_their_goal_xy(st, ph, k)
-    if not behind_ball((bx, by), (tgx, tgy)):
-        b = vec(bx, by)
-        sx = ogx + bx
-        sy = ogy + by
-        sr = vlen(sx, sy)
-        ht = atan2(sy, sx) if sr > 0.0 else atan2(ogy, ogx)
-        hs, hc = sincos(ht)
-        h = vec((sr * 0.5) * hc, (sr * 0.5) * hs)  # setr_xy(ht, sr / 2)
-        av, t, s, c = avoid_mates_sc(st, ph, k, AVOID_SPHERE, AVOID_SAFETY, pairs, n_pairs)
-        x, y = weighted_add_sc(0.0, 0.0, 0.8, av, t, s, c)
-        sw, t, s, c = swirl_vv_sc(b, h[3], SWIRL_SPHERE, SWIRL_SAFETY)
-        x, y = weighted_add_sc(x, y, 1.2, sw, t, s, c)
-        la, s, c = unit_along_sc(h, ht, hs, hc)
-        x, y = weighted_add_sc(x, y, 1.0, la, h[3], s, c)
-        return vec(x, y)
-    if player_number(ph, k) == 0:
-        b = vec(bx, by)
-        la, s, c = unit_along_sc(b, math.nan, 0.0, 0.0)
-        x, y = weighted_add_sc(0.0, 0.0, 1.0, la, b[3], s, c)
-        x, y = weighted_add_xy(x, y, 1.2, linear_attraction(vec(ogx, ogy), BACK_CZ, BACK_DZ))
-        return vec(x, y)
+def get_behind_sc(st, ph, k, bx, by, ogx, ogy, pairs, n_pairs):
+    """GET_BEHIND_BALL (state 0, every player) of :func:`steer`, lean (see :func:`steer_sc`):
+    0.8 Avoid(teammates) + 1.2 Swirl(ball; ref = H) + 1.0 unit(H), H = ½(our goal + ball)."""
+    b = vec(bx, by)
+    sx = ogx + bx
+    sy = ogy + by
+    sr = vlen(sx, sy)
+    ht = atan2(sy, sx) if sr > 0.0 else atan2(ogy, ogx)
+    hs, hc = sincos(ht)
+    h = vec((sr * 0.5) * hc, (sr * 0.5) * hs)  # setr_xy(ht, sr / 2)
+    av, t, s, c = avoid_mates_sc(st, ph, k, AVOID_SPHERE, AVOID_SAFETY, pairs, n_pairs)
+    x, y = weighted_add_sc(0.0, 0.0, 0.8, av, t, s, c)
+    sw, t, s, c = swirl_vv_sc(b, h[3], SWIRL_SPHERE, SWIRL_SAFETY)
+    x, y = weighted_add_sc(x, y, 1.2, sw, t, s, c)
+    la, s, c = unit_along_sc(h, ht, hs, hc)
+    x, y = weighted_add_sc(x, y, 1.0, la, h[3], s, c)
+    return vec(x, y)
+
+
+@njit(cache=True, inline="always")
+def backfield_sc(bx, by, ogx, ogy):
+    """MOVE_TO_BACKFIELD (the goalie behind the ball) of :func:`steer`, lean:
+    unit(ball) + 1.2 LinearAttraction(our goal; 0.3, 0.2)."""
+    b = vec(bx, by)
+    la, s, c = unit_along_sc(b, math.nan, 0.0, 0.0)
+    x, y = weighted_add_sc(0.0, 0.0, 1.0, la, b[3], s, c)
+    x, y = weighted_add_xy(x, y, 1.2, linear_attraction(vec(ogx, ogy), BACK_CZ, BACK_DZ))
+    return vec(x, y)
+
+
+@njit(cache=True, inline="always")
+def to_ball_sc(st, ph, k, bx, by, tgx, tgy, pairs, n_pairs):
+    """MOVE_TO_BALL (players 1-4 behind the ball) of :func:`steer`, lean:
+    0.8 Avoid(teammates) + unit(sweet spot 0.06 m behind the ball)."""
     qx = bx - tgx
     qy = by - tgy
     qt = atan2(qy, qx) if vlen(qx, qy) > 0.0 else atan2(by, bx)
@@ -206,6 +210,23 @@ def steer_sc(st, ph, k, pairs, n_pairs):
     la, s, c = unit_along_sc(ss, math.nan, 0.0, 0.0)
     x, y = weighted_add_sc(x, y, 1.0, la, ss[3], s, c)
     return vec(x, y)
+
+
+@njit(cache=True, inline="always")
+def steer_sc(st, ph, k, pairs, n_pairs):
+    """:func:`steer`, bit for bit, computing only the angles that are read (``x if r > 0
+    else old`` keeps TeamBots' zero-length rule), sensing teammates only where Avoid reads
+    them (opponents never), and reusing sines and cosines where Clay's rebuilt angles come
+    out the same (see :mod:`antsoccer.behaviors.clay`), with the teammates' surface
+    vectors of :func:`~antsoccer.sim.sensing.team_surfaces` (n_pairs = 0: sensed here)."""
+    bx, by = ego_ball_xy(st, k)
+    ogx, ogy = ego_our_goal_xy(st, ph, k)
+    tgx, tgy = ego_their_goal_xy(st, ph, k)
+    if not behind_ball((bx, by), (tgx, tgy)):
+        return get_behind_sc(st, ph, k, bx, by, ogx, ogy, pairs, n_pairs)
+    if player_number(ph, k) == 0:
+        return backfield_sc(bx, by, ogx, ogy)
+    return to_ball_sc(st, ph, k, bx, by, tgx, tgy, pairs, n_pairs)
 
 
 @njit(cache=True)
