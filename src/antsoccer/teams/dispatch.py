@@ -23,29 +23,53 @@ from antsoccer.teams import (
     basic,
     braitenberg,
     brian,
+    brispec,
+    cdteamhetero,
+    commteam,
+    daveheterog,
+    doogheterog,
+    dooghomog,
     femmebotsheterog,
     gotoball,
+    kechze,
     loneforwardteamhomog,
     market,
+    mattihetero,
     null,
     permhomog,
     schema_demo,
     schemanewhetero,
+    sibheterog,
 )
 
 EMPTY, NULL, GOTOBALL = 0, 1, 2
 BASIC, SCHEMA, BRIAN, AIK = 3, 4, 5, 6
 MARKET = 7
 BRAITENBERG = 8
-# the ladder teams (issue 24): fixed ids, one per TeamBots class
-FEMMEBOTSHETEROG, LONEFORWARDTEAMHOMOG, PERMHOMOG, SCHEMANEWHETERO = 16, 19, 21, 22
+#: the ladder teams (spec/ladder): fixed ids, one per TeamBots class
+BRISPEC, CDTEAMHETERO, COMMTEAM, DTEAM = 9, 10, 11, 12
+DAVEHETEROG, DOOGHETEROG, DOOGHOMOG, FEMMEBOTSHETEROG = 13, 14, 15, 16
+JUNTEAMHETEROG, KECHZE, LONEFORWARDTEAMHOMOG, MATTIHETERO = 17, 18, 19, 20
+PERMHOMOG, SCHEMANEWHETERO, SIBHETEROG = 21, 22, 23
 
-_KERNELS = {NULL: null.decide, GOTOBALL: gotoball.decide, BASIC: basic.decide,
-            SCHEMA: schema_demo.decide, BRIAN: brian.decide, AIK: aik.decide,
-            MARKET: market.decide, BRAITENBERG: braitenberg.decide,
-            LONEFORWARDTEAMHOMOG: loneforwardteamhomog.decide, PERMHOMOG: permhomog.decide,
-            FEMMEBOTSHETEROG: femmebotsheterog.decide,
-            SCHEMANEWHETERO: schemanewhetero.decide}
+_KERNELS = {
+    NULL: null.decide, GOTOBALL: gotoball.decide, BASIC: basic.decide,
+    SCHEMA: schema_demo.decide, BRIAN: brian.decide, AIK: aik.decide,
+    MARKET: market.decide, BRAITENBERG: braitenberg.decide,
+    BRISPEC: brispec.decide,
+    CDTEAMHETERO: cdteamhetero.decide,
+    COMMTEAM: commteam.decide,
+    DAVEHETEROG: daveheterog.decide,
+    DOOGHETEROG: doogheterog.decide,
+    DOOGHOMOG: dooghomog.decide,
+    FEMMEBOTSHETEROG: femmebotsheterog.decide,
+    KECHZE: kechze.decide,
+    LONEFORWARDTEAMHOMOG: loneforwardteamhomog.decide,
+    MATTIHETERO: mattihetero.decide,
+    PERMHOMOG: permhomog.decide,
+    SCHEMANEWHETERO: schemanewhetero.decide,
+    SIBHETEROG: sibheterog.decide,
+}
 #: each team id's kernel, inlined where the id is a compile-time constant (the same Python
 #: function compiled into the caller: the kernels themselves stay ordinary functions, so
 #: a loop over run-time ids calls them, as before, instead of compiling nine bodies in)
