@@ -375,6 +375,7 @@ def _braitenberg_info(cfg, side, memory):
 BRAITENBERG_ACTIONS = ("attack", "support", "defend", "pass_closest", "pass_forward", "goalie")
 MARKET_ROLES = ("goalie", "attacker", "defender", "support")
 register_team_info("braitenberg", _braitenberg_info)
+register_team_info("braitenberg-fresh", _braitenberg_info)
 
 
 def team_info_of(name: str, cfg=None, side: int = 0, memory=None, team=None) -> dict | None:

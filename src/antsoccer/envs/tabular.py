@@ -120,8 +120,8 @@ class TabularAgent:
         if learning:
             self.games_played += 1
             if c.policy_average_games > 0:
-                step = 1.0 / min(self.games_played, c.policy_average_games)
-                self.policy += step * (self.q - self.policy)
+                self.policy += (self.q - self.policy) / min(self.games_played,
+                                                             c.policy_average_games)
         return info_score(infos[agents[0]])
 
 

@@ -2,10 +2,11 @@
 
 ``python -m antsoccer.experiments.packaged [--out FILE] [--check]`` trains the learning
 team with the default :class:`~antsoccer.learning.config.LearnerConfig` on training seed
-:data:`SEED` through :data:`CURRICULUM` (two-minute games; game i of the run uses
-``game_seed("stability", SEED, i)``, so the table is the one the stability study's final
-unit of that seed reaches after its BrianTeam stage) and writes it with its provenance.
-The same package version on the same machine writes the same file, bit for bit; ``--check``
+:data:`SEED` through :data:`CURRICULUM` (two-minute games; game i of the run has seed
+``game_seed("stability", SEED, i)``, so the table is the stability study's final unit of
+that seed after its BrianTeam stage) and writes it with its provenance.  A frozen team
+fields its ``policy``, the running average of Q over the last ~300 games.  The same
+package version on the same machine writes the same file, bit for bit; ``--check``
 compares instead of writing and exits 1 on a difference.
 """
 
@@ -27,7 +28,7 @@ COMMAND = "python -m antsoccer.experiments.packaged"
 
 
 def train(seed: int = SEED, curriculum=CURRICULUM, config: LearnerConfig | None = None):
-    """The trained team after the curriculum (a LearningTeam)."""
+    """The learning team after the curriculum (a LearningTeam)."""
     from antsoccer.teams.braitenberg import LearningTeam
 
     team = LearningTeam(config or LearnerConfig())
@@ -41,8 +42,7 @@ def train(seed: int = SEED, curriculum=CURRICULUM, config: LearnerConfig | None 
 
 def packaged_table(seed: int = SEED, curriculum=CURRICULUM):
     """The ExperienceTable of :func:`train` with its provenance."""
-    team = train(seed, curriculum)
-    table = team.experience_table()
+    table = train(seed, curriculum).experience_table()
     table.provenance = {
         "command": COMMAND, "package_version": __version__, "training_seed": seed,
         "game_seeds": 'game i of the run: game_seed("stability", training_seed, i)',

@@ -46,7 +46,7 @@ FINAL_UNSEEN = tuple(730_000_000 + i for i in range(30))
 FINAL_FIRST_SEED = 1000
 UNSEEN = ("gotoball", "basic", "schema", "aik")
 EVERY = 100  #: games between checkpoints of the BrianTeam stage
-DEFAULT_FIELDED = "avg100"  #: the package's default (policy_average_games = 100)
+DEFAULT_FIELDED = "avg300"  #: the package's default (policy_average_games = 300)
 
 
 @dataclass(frozen=True)
@@ -259,7 +259,7 @@ def unseen_markdown(out: Path, name: str, seeds: list[int]) -> str:
     return "\n".join(lines)
 
 
-def draw(out: Path, seeds: list[int], path: Path, names=("floor", "avg100", "avg100_best")
+def draw(out: Path, seeds: list[int], path: Path, names=("floor", "avg100", "avg300")
          ) -> None:
     """Frozen score-rate vs BrianTeam along the BrianTeam stage: one thin line per seed,
     the mean in bold, one panel per fielded table."""

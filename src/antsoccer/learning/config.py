@@ -28,6 +28,7 @@ ALIASES = {
     "I": "immediate_reward",
     "D": "delayed_reward",
     "lambda": "lam",
+    "H": "policy_average_games",
 }
 
 
@@ -77,7 +78,7 @@ class LearnerConfig:
     #: reward of each robot's last action, no bootstrap; traces carry it back) or
     #: per_robot_target (each robot's history, as steps alpha/k towards +-D: bounded)
     initial_q: float = 0.0  #: Q value of every entry of a new table (probabilities 0.2 either way)
-    policy_average_games: float = 0.0  #: H: keep P, a running average of the Q table over
+    policy_average_games: float = 300.0  #: H: keep P, a running average of the Q table over
     #: games (after each learning game P += (Q - P) / min(games, H)); learning, the robots
     #: act on Q, and a frozen team (and a saved table) fields P; 0: no average (the paper's)
     forced_action: int = -1  #: debug: every field player runs this action (0..4), no learning

@@ -435,8 +435,8 @@ class LearningTeam:
             self.games_played += 1
             self.imem[IM_GAMES] = self.games_played
             if self.averaging:
-                step = 1.0 / min(self.games_played, self.config.policy_average_games)
-                self.policy[:] += step * (self.table - self.policy)
+                self.policy[:] += (self.table - self.policy) / min(
+                    self.games_played, self.config.policy_average_games)
 
     def stats(self) -> dict:
         """Counters of the last game (decisions, explorations, updates, rewards)."""

@@ -39,13 +39,15 @@ from antsoccer.sim.state import (
 from antsoccer.teams.registry import get_team
 
 LEARNER = "braitenberg"
+LEARNERS = (LEARNER, "braitenberg-fresh")  #: the names that play a LearningTeam
 
 
-def _learner(table, side: int):
-    from antsoccer.teams.braitenberg import LearningTeam
+def _learner(table, name: str):
+    from antsoccer.learning.packaged import packaged_table
+    from antsoccer.teams.braitenberg import LearningTeam, frozen_team
 
-    if table is None:
-        return LearningTeam()
+    if table is None:  # braitenberg: the packaged table, frozen; braitenberg-fresh: learning
+        return frozen_team(packaged_table()) if name == LEARNER else LearningTeam()
     path = Path(table)
     if not path.is_file():
         raise ConfigError(f"--table {str(table)!r}: no such file (an experience table written "
@@ -67,12 +69,12 @@ class LiveGame:
                  table=None, learner: tuple | None = None):
         specs = [get_team(west), get_team(east)]
         names = [s.name for s in specs]
-        learner_sides = [s for s in (0, 1) if names[s] == LEARNER]
+        learner_sides = [s for s in (0, 1) if names[s] in LEARNERS]
         if table is not None and not learner_sides:
             raise ConfigError(f"--table is for the learning team ({LEARNER}); neither "
                               f"{names[0]} nor {names[1]} takes a table")
         cfg = sized_config(config or MatchConfig(), *names)
-        self.learners = {s: _learner(table, s) for s in learner_sides}
+        self.learners = {s: _learner(table, names[s]) for s in learner_sides}
         if learner is not None:
             side, team = learner
             if side not in learner_sides:
