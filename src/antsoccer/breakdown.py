@@ -24,6 +24,7 @@ from antsoccer.sim.physics import physics_step
 from antsoccer.sim.state import I_TICK, WorldState
 from antsoccer.specialise import SpecialisedCache
 from antsoccer.teams.dispatch import decide_both, decide_team
+from antsoccer.teams.statics import side_memory
 
 
 @njit(cache=True)
@@ -172,7 +173,7 @@ def _scratch(tape: GameTape):
 
 def _fresh_memory(tape: GameTape, side: int):
     g = tape.game
-    return g.specs[side].make_memory(g.cfg, side, g.seed)
+    return side_memory(g.specs[side], g.cfg, side, g.seed, g.specs[1 - side])
 
 
 def run_decisions(tape: GameTape, side: int, check: bool = False) -> int:

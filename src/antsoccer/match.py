@@ -39,6 +39,7 @@ from antsoccer.specialise import SpecialisedCache
 from antsoccer.teams.base import Team, build_view
 from antsoccer.teams.dispatch import decide_both, team_decision
 from antsoccer.teams.registry import TeamSpec, get_team
+from antsoccer.teams.statics import game_memories
 
 MAX_GOALS = 4096
 
@@ -219,20 +220,18 @@ class Game:
         init_world(self.st, self.ph, self.spots, self.seed)
         self.specs = []
         self.objs = []
-        self.mems = []
         for side, team in enumerate((west, east)):
             spec, obj = _resolve(team)
             self.specs.append(spec)
             self.objs.append(obj)
-            if memories is not None and memories[side] is not None:
-                self.mems.append(memories[side])
-            elif spec is not None and obj is None:
-                self.mems.append(spec.make_memory(cfg, side, self.seed))
-            else:
-                self.mems.append((np.zeros(1), np.zeros(1, np.int64)))
             if obj is not None:
                 obj.reset("west" if side == 0 else "east",
                           cfg.west_size if side == 0 else cfg.east_size, self.seed)
+        # built-in teams' memories, with the statics both sides share when a team plays
+        # itself (antsoccer.teams.statics); a Python team keeps its own state
+        self.mems = game_memories(
+            cfg, [s if o is None else None for s, o in zip(self.specs, self.objs)],
+            self.seed, memories if memories is not None else (None, None))
         self.names = [team_label(west), team_label(east)]
         self.aux = np.zeros((max(n, 1), 2), np.int64)
         self.mates = np.zeros((max(n, 1), 4))

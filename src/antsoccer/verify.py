@@ -42,6 +42,7 @@ from antsoccer.sim.vec import clip_rad
 from antsoccer.specialise import SpecialisedCache
 from antsoccer.teams.dispatch import decide_both
 from antsoccer.teams.registry import get_team
+from antsoccer.teams.statics import game_memories
 
 HEADING_TOL = 1e-6  # rad
 SPEED_TOL = 1e-9
@@ -162,8 +163,7 @@ def _world(log: TeamBotsLog, seed: int, west: str, east: str):
     spots = formation_table(cfg)
     st = empty_state(10)
     init_world(st, ph, spots, int(seed))
-    wf, wi = specs[0].make_memory(cfg, 0, int(seed))
-    ef, ei = specs[1].make_memory(cfg, 1, int(seed))
+    (wf, wi), (ef, ei) = game_memories(cfg, specs, int(seed))  # statics shared in mirrors
     n = ph.n_west + ph.n_east
     scratch = (np.zeros((n, 2), np.int64), np.zeros((n, 4)), np.zeros((n, 4)))
     return specs, cfg, ph, spots, st, (wf, wi, ef, ei), scratch

@@ -35,6 +35,7 @@ from antsoccer.sim.state import (
 from antsoccer.specialise import specialised
 from antsoccer.teams.learner_tick import learner_params
 from antsoccer.teams.registry import get_team
+from antsoccer.teams.statics import side_memory
 
 CONTROLS = ("macro", "raw")
 DECISIONS = ("interval", "learner")
@@ -206,7 +207,8 @@ class GameBatch:
             robots=np.zeros((G, n, 9)), ball=np.zeros((G, 8)), ints=np.zeros((G, 8), np.int64),
             commands=np.zeros((G, n, 3)), kicked=np.zeros((G, n), np.int8),
             rng=np.zeros((G, 1), np.uint64))
-        f0, i0 = self.opponent.make_memory(mc, self.other, 0)
+        # the agents are no built-in team: the opponent never shares statics with them
+        f0, i0 = side_memory(self.opponent, mc, self.other, 0, None)
         self.O = K.OpponentBatch(
             fmem=np.zeros((G, len(f0))), imem=np.zeros((G, len(i0)), np.int64),
             aux=np.zeros((G, rows, 2), np.int64), mates=np.zeros((G, rows, 4)),
@@ -230,7 +232,7 @@ class GameBatch:
         which = self._all if which is None else np.asarray(which, np.bool_)
         seeds = self.seeds if seeds is None else np.asarray(seeds, np.int64)
         for g in np.flatnonzero(which):
-            f, i = self.opponent.make_memory(self.cfg, self.other, int(seeds[g]))
+            f, i = side_memory(self.opponent, self.cfg, self.other, int(seeds[g]), None)
             self.O.fmem[g] = f
             self.O.imem[g] = i
             self.seeds[g] = seeds[g]

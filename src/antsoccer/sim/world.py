@@ -133,20 +133,25 @@ class World:
         physics.physics_step(self.st, self.ph, self.spots)
         return self.st.kicked.copy()
 
-    def decide(self, team, side: int) -> np.ndarray:
-        """What a built-in team would command on `side` (0 West, 1 East) in this state.
+    def decide(self, team, side: int, opponent=None) -> np.ndarray:
+        """What a built-in team would command on `side` (0 West, 1 East) in this state,
+        from fresh memory, in a game against `opponent` (a registry name; None: a team of
+        another class).  The opponent matters only to a team with static fields, which
+        both sides share when it plays itself (:mod:`antsoccer.teams.statics`).
 
         Returns float64[n_side, 3]: heading (rad, clipped to [0, 2pi)), speed, kick (0/1).
         The world itself is not changed.
         """
         from antsoccer.teams.dispatch import team_decision
         from antsoccer.teams.registry import get_team
+        from antsoccer.teams.statics import side_memory
 
         spec = get_team(team) if isinstance(team, str) else team
         if spec.team_id < 0:
             raise ConfigError(f"team {spec.name!r} is not a built-in compiled team")
+        other = get_team(opponent) if isinstance(opponent, str) else opponent
         st = self.st.copy()
-        fmem, imem = spec.make_memory(self.cfg, side, self.seed)
+        fmem, imem = side_memory(spec, self.cfg, side, self.seed, other)
         aux = np.zeros((max(self.n, 1), 2), np.int64)
         mates = np.zeros((max(self.n, 1), 4))
         opps = np.zeros((max(self.n, 1), 4))

@@ -18,16 +18,30 @@ from numba import njit, types
 from numba.extending import overload
 
 from antsoccer.specialise import SpecialisedCache
-from antsoccer.teams import aik, basic, braitenberg, brian, gotoball, market, null, schema_demo
+from antsoccer.teams import (
+    aik,
+    basic,
+    braitenberg,
+    brian,
+    dteam,
+    gotoball,
+    junteamheterog,
+    market,
+    null,
+    schema_demo,
+)
 
 EMPTY, NULL, GOTOBALL = 0, 1, 2
 BASIC, SCHEMA, BRIAN, AIK = 3, 4, 5, 6
 MARKET = 7
 BRAITENBERG = 8
+DTEAM = 12
+JUNTEAMHETEROG = 17
 
 _KERNELS = {NULL: null.decide, GOTOBALL: gotoball.decide, BASIC: basic.decide,
             SCHEMA: schema_demo.decide, BRIAN: brian.decide, AIK: aik.decide,
-            MARKET: market.decide, BRAITENBERG: braitenberg.decide}
+            MARKET: market.decide, BRAITENBERG: braitenberg.decide,
+            DTEAM: dteam.decide, JUNTEAMHETEROG: junteamheterog.decide}
 #: each team id's kernel, inlined where the id is a compile-time constant (the same Python
 #: function compiled into the caller: the kernels themselves stay ordinary functions, so
 #: a loop over run-time ids calls them, as before, instead of compiling nine bodies in)

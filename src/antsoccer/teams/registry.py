@@ -8,7 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from antsoccer.errors import UnknownTeamError
-from antsoccer.teams import aik, braitenberg, dispatch, market, schema_demo
+from antsoccer.teams import aik, braitenberg, dispatch, dteam, junteamheterog, market, schema_demo
+from antsoccer.teams.statics import Statics
 
 
 def no_memory(cfg, side: int, seed: int):
@@ -24,7 +25,9 @@ class TeamSpec:
     team_id: compiled kernel id (see :mod:`antsoccer.teams.dispatch`), or -1 for a Python team;
     robots: forced team size (the empty field has 0), or None for the match's size;
     make_memory: (cfg, side, seed) -> (float64[:], int64[:]) the team's memory for one game;
-    python_class: the :class:`~antsoccer.teams.base.Team` subclass of a Python team.
+    python_class: the :class:`~antsoccer.teams.base.Team` subclass of a Python team;
+    statics: the memory slots that hold Java static fields, which both sides share when
+    the team plays itself (:mod:`antsoccer.teams.statics`), or None.
     """
 
     name: str
@@ -34,6 +37,7 @@ class TeamSpec:
     robots: int | None = None
     make_memory: Callable = no_memory
     python_class: type | None = None
+    statics: Statics | None = None
 
 
 _REGISTRY: dict[str, TeamSpec] = {}
@@ -102,3 +106,10 @@ register(TeamSpec("braitenberg", "the paper's learning team: force-field actions
 register(TeamSpec("market", "MarketTeam: market-driven roles (attacker, defender, two "
                   "supporters, goalie) on GA-tuned force fields", dispatch.MARKET,
                   aliases=("marketteam",), make_memory=market.make_memory))
+register(TeamSpec("dteam", "DTeam: fixed roles (goalie, backup, goalie-marker, driver, centre) "
+                  "with get-behind approaches and reflexive avoidance", dispatch.DTEAM,
+                  make_memory=dteam.make_memory, statics=dteam.STATICS))
+register(TeamSpec("junteamheterog", "JunTeamHeteroG: a stopper on the opposing keeper, two "
+                  "centres, two dribblers; a one-way kick latch per robot",
+                  dispatch.JUNTEAMHETEROG, make_memory=junteamheterog.make_memory,
+                  statics=junteamheterog.STATICS))
