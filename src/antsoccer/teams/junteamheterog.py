@@ -23,22 +23,38 @@ closest; the stopper avoids unless its keeper is the very element nearest to it;
 "near centre" zone equals its "near goal" zone.
 """
 
+import math
+
 import numpy as np
 from numba import njit
 
 from antsoccer.sim.sensing import (
+    SENSE_SLACK,
+    approx_surface,
     can_kick,
     ego_ball,
     ego_their_goal,
     heading,
+    nearest_surface_within,
     player_number,
     position,
-    sense_robots,
+    sense_side_offsets,
+    side_of,
+    surface_from_offset,
     team_range,
 )
 from antsoccer.sim.state import C_HEADING, C_KICK, C_SPEED
 from antsoccer.sim.vec import PI, setr, sett, setx, vadd, vec, vlen, vsub
-from antsoccer.teams.dteam import ZERO, get_behind, polar, push_away, row, side_sign
+from antsoccer.teams.dteam import (
+    MARGIN,
+    ZERO,
+    exact_row,
+    get_behind,
+    polar,
+    push_away,
+    side_sign,
+)
+from antsoccer.teams.dteam import closest_to as closest_to_point
 from antsoccer.teams.statics import Statics
 
 R = 0.06  # robot radius (m)
@@ -64,40 +80,63 @@ def make_memory(cfg, side: int, seed: int):
 
 
 @njit(cache=True)
-def nearest(rows, n):
-    """Index of the shortest of rows[:n] (strict < from SENTINEL), -1 if none."""
+def nearest(rows, n, R):
+    """Index of the shortest sensed vector of rows[:n] (centre offsets of robots of radius
+    R; strict < from SENTINEL: the first of equals), -1 if none.  Only robots within
+    MARGIN of the shortest by the trig-free estimate max(d - R, 0) get their exact length."""
+    bound = math.inf
+    for i in range(n):
+        bound = min(bound, max(rows[i, 2] - R, 0.0) + MARGIN)
     best = -1
     dist = SENTINEL
     for i in range(n):
-        if rows[i, 2] < dist:
+        if max(rows[i, 2] - R, 0.0) > bound:
+            continue
+        r = surface_from_offset(rows[i, 0], rows[i, 1], R)[2]
+        if r < dist:
             best = i
-            dist = rows[i, 2]
+            dist = r
     return best
 
 
 @njit(cache=True)
-def closest_to(px, py, qx, qy, mates, n_m):
-    """``closestTo(q)``: no teammate's surface point nearest me (me + its vector) is
-    strictly nearer the global point q than I am (true with no teammates)."""
+def closest_to(px, py, qx, qy, rows, n, R):
+    """``closestTo(q)``: no teammate's surface point nearest me (me + its sensed vector)
+    is strictly nearer the global point q than I am (true with no teammates).  Teammates
+    as centre offsets (robots of radius R): a trig-free surface vector decides unless it
+    is within SENSE_SLACK of the bound; then the exact one does."""
     mine = vlen(px - qx, py - qy)
-    for i in range(n_m):
-        theirs = vlen((mates[i, 0] + px) - qx, (mates[i, 1] + py) - qy)
-        if theirs < mine:
-            return False
+    for i in range(n):
+        sx, sy = approx_surface(rows[i, 0], rows[i, 1], rows[i, 2], R)
+        theirs = vlen((sx + px) - qx, (sy + py) - qy)
+        if theirs >= mine + SENSE_SLACK:  # the exact one is >= mine too
+            continue
+        if theirs >= mine - SENSE_SLACK:  # borderline: the exact surface vector decides
+            sx, sy, _ = surface_from_offset(rows[i, 0], rows[i, 1], R)
+            if not vlen((sx + px) - qx, (sy + py) - qy) < mine:
+                continue
+        return False
     return True
 
 
 @njit(cache=True)
-def _avoid(move, mates, i_m, opps, i_o):
-    if i_m >= 0 and mates[i_m, 2] < AVOID:
-        return push_away(move, mates[i_m, 0], mates[i_m, 1])
-    if i_o >= 0 and opps[i_o, 2] < AVOID:
-        return push_away(move, opps[i_o, 0], opps[i_o, 1])
-    return move
+def _avoid(move, mates, n_m, opps, n_o, R):
+    """Straight away from the nearest teammate if its vector is shorter than AVOID, else
+    from the nearest opponent if shorter than AVOID, else move unchanged."""
+    near, x, y = nearest_surface_within(mates, n_m, R, AVOID)
+    if not near:
+        near, x, y = nearest_surface_within(opps, n_o, R, AVOID)
+    return push_away(move, x, y) if near else move
 
 
 @njit(cache=True)
-def _dribble(b, g, h, px, side_f, mates, i_m, opps, i_o):
+def _would_avoid(mates, n_m, opps, n_o, R):
+    return (nearest_surface_within(mates, n_m, R, AVOID)[0]
+            or nearest_surface_within(opps, n_o, R, AVOID)[0])
+
+
+@njit(cache=True)
+def _dribble(b, g, h, px, side_f, mates, n_m, opps, n_o, R):
     """(move, arm): straight at their goal when the ball's raw bearing is within pi/10 of
     the goal's and below 0.24 (arming the latch when facing it, raw difference, near it
     and outside the zones), else round behind the ball."""
@@ -112,47 +151,43 @@ def _dribble(b, g, h, px, side_f, mates, i_m, opps, i_o):
         arm = (abs(h - g[3]) < PI / 8 and g[2] < SHOT_R and not near_goal
                and not near_centre)
         return move, arm
-    return _avoid(get_behind(b, g), mates, i_m, opps, i_o), False
+    return _avoid(get_behind(b, g), mates, n_m, opps, n_o, R), False
 
 
 @njit(cache=True)
 def decide_one(st, ph, k, side_f, mates, opps):
     """(heading, arm the latch) of robot k with the static sideFlag = side_f (+-1.0)."""
+    rr = ph.robot_radius  # the sensed robots' radius
+    side = side_of(ph, k)
     px, py = position(st, k)
     b = ego_ball(st, k)
     g = ego_their_goal(st, ph, k)
-    n_m, n_o = sense_robots(st, ph, k, mates, opps)
-    h = heading(st, k)
-    i_m = nearest(mates, n_m)
-    i_o = nearest(opps, n_o)
+    n_m = sense_side_offsets(st, ph, k, side, mates)
+    n_o = sense_side_offsets(st, ph, k, 1 - side, opps)
     num = player_number(ph, k)
     if num == 0:  # stopper: goal-side of the opponent nearest their goal
-        i_k = -1
-        dist = SENTINEL
-        for j in range(n_o):
-            d = vsub(polar(row(opps, j)), g)[2]
-            if d < dist:
-                i_k = j
-                dist = d
-        K = row(opps, i_k)
+        i_k = closest_to_point(g[0], g[1], opps, n_o, rr)[0]
+        K = exact_row(opps, i_k, rr)
         T = vadd(setr(vsub(g, K), R), K)
         move = setr(sett(ZERO, T[3]), 1.0)
-        if not (i_k >= 0 and i_k == i_o):  # identity: two fresh zeros differ
-            move = _avoid(move, mates, i_m, opps, i_o)
+        # avoid() unless K is the very element nearest me (two fresh zeros differ)
+        if _would_avoid(mates, n_m, opps, n_o, rr) and not (
+                i_k >= 0 and i_k == nearest(opps, n_o, rr)):
+            move = _avoid(move, mates, n_m, opps, n_o, rr)
         return move[3], False
     gball = vadd(polar(b), vec(px, py))
+    mine = closest_to(px, py, gball[0], gball[1], mates, n_m, rr)
     if num == 1 or num == 2:
         center = True
     else:  # players 3, 4 (and any higher): center when nearest the centre spot only
-        center = closest_to(px, py, 0.0, 0.0, mates, n_m) and not closest_to(
-            px, py, gball[0], gball[1], mates, n_m)
-    if center and not closest_to(px, py, gball[0], gball[1], mates, n_m):
+        center = closest_to(px, py, 0.0, 0.0, mates, n_m, rr) and not mine
+    if center and not mine:
         C = vec(px, py)
         C = setx(C, px + CF_OFF if side_f == WEST else px - CF_OFF)
         C = setr(C, -C[2])  # the ego vector to (-+0.24, 0), angle in [0, 2pi)
-        move = _avoid(get_behind(C, g), mates, i_m, opps, i_o)
+        move = _avoid(get_behind(C, g), mates, n_m, opps, n_o, rr)
         return move[3], False
-    move, arm = _dribble(b, g, h, px, side_f, mates, i_m, opps, i_o)
+    move, arm = _dribble(b, g, heading(st, k), px, side_f, mates, n_m, opps, n_o, rr)
     return move[3], arm
 
 
