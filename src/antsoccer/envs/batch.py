@@ -206,7 +206,7 @@ class GameBatch:
         self.W = K.WorldBatch(
             robots=np.zeros((G, n, 9)), ball=np.zeros((G, 8)), ints=np.zeros((G, 8), np.int64),
             commands=np.zeros((G, n, 3)), kicked=np.zeros((G, n), np.int8),
-            rng=np.zeros((G, 1), np.uint64))
+            rng=np.zeros((G, 1), np.uint64), mrandom=np.zeros((G, 1), np.uint64))
         # the agents are no built-in team: the opponent never shares statics with them
         f0, i0 = side_memory(self.opponent, mc, self.other, 0, None)
         self.O = K.OpponentBatch(

@@ -23,25 +23,55 @@ from antsoccer.teams import (
     basic,
     braitenberg,
     brian,
+    brispec,
+    cdteamhetero,
+    commteam,
+    daveheterog,
+    doogheterog,
+    dooghomog,
     dteam,
+    femmebotsheterog,
     gotoball,
     junteamheterog,
+    kechze,
+    loneforwardteamhomog,
     market,
+    mattihetero,
     null,
+    permhomog,
     schema_demo,
+    sibheterog,
 )
 
 EMPTY, NULL, GOTOBALL = 0, 1, 2
 BASIC, SCHEMA, BRIAN, AIK = 3, 4, 5, 6
 MARKET = 7
 BRAITENBERG = 8
-DTEAM = 12
-JUNTEAMHETEROG = 17
+#: the ladder teams (spec/ladder): fixed ids, one per TeamBots class
+BRISPEC, CDTEAMHETERO, COMMTEAM, DTEAM = 9, 10, 11, 12
+DAVEHETEROG, DOOGHETEROG, DOOGHOMOG, FEMMEBOTSHETEROG = 13, 14, 15, 16
+JUNTEAMHETEROG, KECHZE, LONEFORWARDTEAMHOMOG, MATTIHETERO = 17, 18, 19, 20
+PERMHOMOG, SCHEMANEWHETERO, SIBHETEROG = 21, 22, 23
 
-_KERNELS = {NULL: null.decide, GOTOBALL: gotoball.decide, BASIC: basic.decide,
-            SCHEMA: schema_demo.decide, BRIAN: brian.decide, AIK: aik.decide,
-            MARKET: market.decide, BRAITENBERG: braitenberg.decide,
-            DTEAM: dteam.decide, JUNTEAMHETEROG: junteamheterog.decide}
+_KERNELS = {
+    NULL: null.decide, GOTOBALL: gotoball.decide, BASIC: basic.decide,
+    SCHEMA: schema_demo.decide, BRIAN: brian.decide, AIK: aik.decide,
+    MARKET: market.decide, BRAITENBERG: braitenberg.decide,
+    BRISPEC: brispec.decide,
+    CDTEAMHETERO: cdteamhetero.decide,
+    COMMTEAM: commteam.decide,
+    DTEAM: dteam.decide,
+    DAVEHETEROG: daveheterog.decide,
+    DOOGHETEROG: doogheterog.decide,
+    DOOGHOMOG: dooghomog.decide,
+    FEMMEBOTSHETEROG: femmebotsheterog.decide,
+    JUNTEAMHETEROG: junteamheterog.decide,
+    KECHZE: kechze.decide,
+    LONEFORWARDTEAMHOMOG: loneforwardteamhomog.decide,
+    MATTIHETERO: mattihetero.decide,
+    PERMHOMOG: permhomog.decide,
+    SIBHETEROG: sibheterog.decide,
+}
 #: each team id's kernel, inlined where the id is a compile-time constant (the same Python
 #: function compiled into the caller: the kernels themselves stay ordinary functions, so
 #: a loop over run-time ids calls them, as before, instead of compiling nine bodies in)
