@@ -216,27 +216,25 @@ def sense_side_offsets(st, ph, k, side, out):
     errors are below 1e-13 m), so the range rule needs the exact surface length only for
     robots within SENSE_SLACK of the range (never on the standard field).
     """
-    if st.ints[I_TICK] == 0:
-        return 0
     first, stop = team_range(ph, side)
+    if st.ints[I_TICK] == 0:
+        stop = first  # the first control call: empty lists
     r = st.robots
     R = ph.robot_radius
     n = 0
     for j in range(first, stop):
-        if j == k:
-            continue
         dx = r[j, RX] - r[k, RX]
         dy = r[j, RY] - r[k, RY]
         d = vlen(dx, dy)
-        # only a borderline robot needs the exact rule
-        if not d < SURFACE_RANGE + R - SENSE_SLACK and (
-                surface_from_offset(dx, dy, R)[2] >= SURFACE_RANGE):
-            continue
-        out[n, 0] = dx
-        out[n, 1] = dy
-        out[n, 2] = d
-        out[n, 3] = math.nan
-        n += 1
+        # only a borderline robot needs the exact rule (k itself is skipped); one exit
+        # and no `continue`: numba compiled the early-exit form about 8x slower
+        if j != k and (d < SURFACE_RANGE + R - SENSE_SLACK
+                       or not surface_from_offset(dx, dy, R)[2] >= SURFACE_RANGE):
+            out[n, 0] = dx
+            out[n, 1] = dy
+            out[n, 2] = d
+            out[n, 3] = math.nan
+            n += 1
     return n
 
 
