@@ -40,6 +40,7 @@ from antsoccer.teams import (
     null,
     permhomog,
     schema_demo,
+    schemanewhetero,
     sibheterog,
 )
 
@@ -70,6 +71,7 @@ _KERNELS = {
     LONEFORWARDTEAMHOMOG: loneforwardteamhomog.decide,
     MATTIHETERO: mattihetero.decide,
     PERMHOMOG: permhomog.decide,
+    SCHEMANEWHETERO: schemanewhetero.decide,
     SIBHETEROG: sibheterog.decide,
 }
 #: each team id's kernel, inlined where the id is a compile-time constant (the same Python

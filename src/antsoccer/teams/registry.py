@@ -21,6 +21,7 @@ from antsoccer.teams import (
     market,
     permhomog,
     schema_demo,
+    schemanewhetero,
 )
 from antsoccer.teams.statics import Statics
 
@@ -113,9 +114,13 @@ register(TeamSpec("brian", "BrianTeam: homogeneous dribblers that shoot from nea
                   dispatch.BRIAN, aliases=("brianteam",)))
 register(TeamSpec("aik", "AIKHomoG: attackers with free-direction aiming, force-field supporters",
                   dispatch.AIK, aliases=("aikhomog",), make_memory=aik.make_memory))
-register(TeamSpec("braitenberg", "the paper's learning team: force-field actions chosen by "
-                  "Q(lambda) (fresh uniform table unless trained)", dispatch.BRAITENBERG,
-                  aliases=("braitenbergteam", "learner"), make_memory=braitenberg.make_memory))
+register(TeamSpec("braitenberg", "the paper's learning team, trained: the packaged table "
+                  "(default curriculum), frozen and greedy", dispatch.BRAITENBERG,
+                  aliases=("braitenbergteam", "learner", "trained"),
+                  make_memory=braitenberg.make_memory))
+register(TeamSpec("braitenberg-fresh", "the paper's learning team from a fresh uniform table, "
+                  "learning online within each game", dispatch.BRAITENBERG,
+                  aliases=("fresh",), make_memory=braitenberg.make_fresh_memory))
 register(TeamSpec("market", "MarketTeam: market-driven roles (attacker, defender, two "
                   "supporters, goalie) on GA-tuned force fields", dispatch.MARKET,
                   aliases=("marketteam",), make_memory=market.make_memory))
@@ -158,3 +163,6 @@ register(TeamSpec("junteamheterog", "JunTeamHeteroG: a stopper on the opposing k
                   "centres, two dribblers; a one-way kick latch per robot",
                   dispatch.JUNTEAMHETEROG, make_memory=junteamheterog.make_memory,
                   statics=junteamheterog.STATICS))
+register(TeamSpec("schemanewhetero", "SchemaNewHetero: SchemaDemo with a 3-bit state (behind, "
+                  "closest, ball inside me) and a goalie; dribbles downfield in state 7",
+                  dispatch.SCHEMANEWHETERO, make_memory=schemanewhetero.make_memory))
