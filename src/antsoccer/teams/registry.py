@@ -14,13 +14,16 @@ from antsoccer.teams import (
     daveheterog,
     dispatch,
     dooghomog,
+    dteam,
     femmebotsheterog,
+    junteamheterog,
     kechze,
     market,
     permhomog,
     schema_demo,
     schemanewhetero,
 )
+from antsoccer.teams.statics import Statics
 
 
 def no_memory(cfg, side: int, seed: int):
@@ -36,7 +39,9 @@ class TeamSpec:
     team_id: compiled kernel id (see :mod:`antsoccer.teams.dispatch`), or -1 for a Python team;
     robots: forced team size (the empty field has 0), or None for the match's size;
     make_memory: (cfg, side, seed) -> (float64[:], int64[:]) the team's memory for one game;
-    python_class: the :class:`~antsoccer.teams.base.Team` subclass of a Python team.
+    python_class: the :class:`~antsoccer.teams.base.Team` subclass of a Python team;
+    statics: the memory slots that hold Java static fields, which both sides share when
+    the team plays itself (:mod:`antsoccer.teams.statics`), or None.
     """
 
     name: str
@@ -46,6 +51,7 @@ class TeamSpec:
     robots: int | None = None
     make_memory: Callable = no_memory
     python_class: type | None = None
+    statics: Statics | None = None
 
 
 _REGISTRY: dict[str, TeamSpec] = {}
@@ -150,6 +156,13 @@ register(TeamSpec("permhomog", "PermHomoG: five tactical spots round the ball, a
 register(TeamSpec("femmebotsheterog", "FemmeBotsHeteroG: fixed roles (goalkeeper, defender, "
                   "centre, two attackers at fixed posts) steering one persistent vector each",
                   dispatch.FEMMEBOTSHETEROG, make_memory=femmebotsheterog.make_memory))
+register(TeamSpec("dteam", "DTeam: fixed roles (goalie, backup, goalie-marker, driver, centre) "
+                  "with get-behind approaches and reflexive avoidance", dispatch.DTEAM,
+                  make_memory=dteam.make_memory, statics=dteam.STATICS))
+register(TeamSpec("junteamheterog", "JunTeamHeteroG: a stopper on the opposing keeper, two "
+                  "centres, two dribblers; a one-way kick latch per robot",
+                  dispatch.JUNTEAMHETEROG, make_memory=junteamheterog.make_memory,
+                  statics=junteamheterog.STATICS))
 register(TeamSpec("schemanewhetero", "SchemaNewHetero: SchemaDemo with a 3-bit state (behind, "
                   "closest, ball inside me) and a goalie; dribbles downfield in state 7",
                   dispatch.SCHEMANEWHETERO, make_memory=schemanewhetero.make_memory))
