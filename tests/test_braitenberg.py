@@ -142,8 +142,8 @@ def test_averaged_policy_follows_the_running_average_and_is_what_a_frozen_team_p
     frozen.set_table(team.experience_table())
     a, b = play_game(plain, "brian", seed=9), play_game(frozen, "brian", seed=9)
     assert (a.west_goals, a.east_goals) == (b.west_goals, b.east_goals)
-    # averaging off: the robots act on Q itself (the paper's)
-    off = B.LearningTeam()
+    # averaging off: a frozen team plays Q itself (the paper's)
+    off = B.LearningTeam(LearnerConfig(policy_average_games=0.0))
     assert not off.averaging and np.shares_memory(off.policy, off.table)
 
 

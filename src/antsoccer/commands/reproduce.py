@@ -22,7 +22,11 @@ def add_arguments(p) -> None:
     p.add_argument("--seeds", type=limits.seeds, default=None,
                    help=f"independent seeds, 1..{limits.MAX_SEEDS} (default 8; 4 with --quick)")
     p.add_argument("--games", type=limits.games, default=None, metavar="N",
-                   help="games per stage (default 300, the paper's; 150 with --quick)")
+                   help="games per stage, every stage (default: 300, the paper's, with 1,500 "
+                        "against BrianTeam; 150 with --quick); --games 300 is the paper's "
+                        "budget")
+    p.add_argument("--brian-games", type=limits.games, default=None, metavar="N",
+                   help="games of the BrianTeam stage (overrides --games for it)")
     p.add_argument("--length", type=limits.game_seconds, default=120.0, metavar="SECONDS",
                    help=f"game length, at most {limits.MAX_GAME_SECONDS:g} (default 120, the "
                         "paper's)")
@@ -44,11 +48,13 @@ def config_from(args):
 
     opponents = tuple(get_team(o).name for o in limits.names_list(args.opponents, "--opponents"))
     LearnerConfig().with_params(args.param)  # validate now: a clear error before any work
-    base = ReproduceConfig.quick() if args.quick else ReproduceConfig()
+    base = ReproduceConfig.quick() if args.quick else ReproduceConfig.default()
+    brian = args.brian_games or (None if args.games else base.brian_games)
     return ReproduceConfig(seeds=args.seeds or base.seeds,
                            games_per_stage=args.games or base.games_per_stage,
                            length_s=args.length, learner=tuple(args.param),
-                           opponents=opponents or base.opponents, eval_games=base.eval_games)
+                           opponents=opponents or base.opponents, eval_games=base.eval_games,
+                           unseen_games=base.unseen_games, brian_games=brian)
 
 
 class InterruptReport:
@@ -82,7 +88,8 @@ def run(args) -> int:
     command = "antsoccer " + " ".join(shlex.quote(a) for a in sys.argv[1:])
     workers = args.workers or default_workers()
     say(f"reproduce: {cfg.seeds} seeds x {len(cfg.opponents)} stages "
-        f"({', '.join(cfg.opponents)}) x {cfg.games_per_stage} games of {cfg.length_s:g} s, "
+        f"({', '.join(f'{o} {cfg.stage_games(o)}' for o in cfg.opponents)} games) of "
+        f"{cfg.length_s:g} s, "
         f"{total:,} games in all on {workers} worker(s), into {out}")
     with InterruptReport(out), progress() as bar:
         task = bar.add_task(f"reproduce -> {out}", total=total)
@@ -131,6 +138,7 @@ def run(args) -> int:
             print(f"  goal {g['claim']}: {g['holds']}")
     else:
         print(f"  the learning goals are measured in report.md but not judged at this size "
-              f"({cfg.seeds} seeds x {cfg.games_per_stage} games); `antsoccer reproduce "
-              f"--seeds 8` (300 games a stage, about 5 minutes on 2 cores) resolves them")
+              f"({cfg.seeds} seeds x {cfg.games_per_stage} games a stage); `antsoccer "
+              f"reproduce` (8 seeds, 300 games a stage and 1,500 against BrianTeam, about 5 "
+              f"minutes on 2 cores) resolves them")
     return 0

@@ -60,11 +60,23 @@ class ReproduceConfig:
     learner: tuple = ()  #: (NAME=VALUE, ...) changes to the learner's defaults
     opponents: tuple = tuple(o for o, _ in PAPER_STAGES)
     eval_games: int = 50  #: frozen evaluation games after the BrianTeam stage (per seed)
-    unseen_games: int = 30  #: frozen games against each team never trained on (per seed)
+    unseen_games: int = 0  #: frozen games against each team never trained on (per seed)
+    brian_games: int | None = None  #: games of the BrianTeam stage (None: games_per_stage)
+
+    @classmethod
+    def default(cls) -> ReproduceConfig:
+        """The project's run: the paper's curriculum with a BrianTeam stage of 1,500 games
+        (where the fielded table settles, docs/learning.md), and the unseen teams."""
+        return cls(brian_games=1500, unseen_games=30)
 
     @classmethod
     def quick(cls, seeds: int | None = None) -> ReproduceConfig:
         return cls(seeds=seeds or 4, games_per_stage=150, eval_games=20, unseen_games=10)
+
+    def stage_games(self, opponent: str) -> int:
+        if opponent == "brian" and self.brian_games:
+            return self.brian_games
+        return self.games_per_stage
 
     @property
     def resolves_goals(self) -> bool:
@@ -95,7 +107,7 @@ class ReproduceConfig:
 
         learner = LearnerConfig().with_params(list(self.learner)).to_dict() if self.learner \
             else {}
-        return UnitSpec(stages=tuple((o, self.games_per_stage) for o in self.opponents),
+        return UnitSpec(stages=tuple((o, self.stage_games(o)) for o in self.opponents),
                         length_s=self.length_s, learner=learner, record=True)
 
     def frozen_spec(self) -> UnitSpec | None:
@@ -146,6 +158,7 @@ class ReproduceConfig:
     def to_dict(self) -> dict:
         d = {"kind": "reproduce", "seeds": self.seeds,
              "games_per_stage": self.games_per_stage, "length_s": self.length_s,
+             **({"brian_games": self.brian_games} if self.brian_games else {}),
              "learner": list(self.learner), "opponents": list(self.opponents),
              "unit": self.unit_spec().to_dict()}
         frozen = self.frozen_spec()
@@ -235,8 +248,7 @@ def size_note(cfg: ReproduceConfig) -> str:
     """What a run too small for the learning goals says instead of a verdict."""
     return (f"not at this size ({_seeds(cfg.seeds)}, {cfg.games_per_stage} games a stage, "
             f"{cfg.eval_games} evaluation games; the goals are defined at {GOAL_SEEDS} seeds, "
-            f"{GOAL_GAMES} games and {GOAL_EVAL_GAMES}): `antsoccer reproduce --seeds 8` "
-            "resolves it")
+            f"{GOAL_GAMES} games and {GOAL_EVAL_GAMES}): `antsoccer reproduce` resolves it")
 
 
 def unseen_rows(rows: list[dict], attack: list[dict]):
@@ -299,9 +311,9 @@ def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, exec
     L.append("# Soccer Without Intelligence: reproduction report\n")
     changes = ", ".join(cfg.learner) or ("none (the project's defaults; --param preset=paper"
                                          " is the paper as written)")
-    L.append(f"antsoccer {__version__}; {_seeds(cfg.seeds)} x {len(stages)} stages x "
-             f"{cfg.games_per_stage} games of {cfg.length_s:g} s; learner changes: "
-             f"{changes}.\n")
+    sizes = ", ".join(f"{o} {n}" for o, n in stages)
+    L.append(f"antsoccer {__version__}; {_seeds(cfg.seeds)} x {len(stages)} stages "
+             f"({sizes} games) of {cfg.length_s:g} s; learner changes: {changes}.\n")
     L.append(f"Wall time {wall:.1f} s on {workers} {executor} worker(s), "
              f"{platform.machine()} with {os.cpu_count()} cores, Python "
              f"{platform.python_version()}.\n")
