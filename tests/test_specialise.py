@@ -77,8 +77,8 @@ def test_python_stepped_decisions_compile_each_team_alone():
     """Loops stepped from Python (the recorder, LiveGame, World.decide) call each built-in
     team's kernel compiled for its id (the game loops' variant), never the dispatcher
     over every team with a run-time id."""
+    from antsoccer.live import record_game
     from antsoccer.teams.dispatch import BRIAN, SCHEMA, team_decision
-    from antsoccer.viewer.live import record_game
 
     cfg = MatchConfig(rules=RulesConfig(length_s=2.0))
     rec = record_game("brian", "schema", 1, cfg, with_table=False)

@@ -216,7 +216,7 @@ def server_state(server) -> dict:
 
 def test_live_page(browser, tmp_path):
     from antsoccer.config import MatchConfig, RulesConfig
-    from antsoccer.viewer.live import LiveGame
+    from antsoccer.live import LiveGame
 
     cfg = MatchConfig(rules=RulesConfig(length_s=90))
     app = LiveApp(lambda: LiveGame("braitenberg", "gotoball", 5, cfg), title="live test",

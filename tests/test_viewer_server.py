@@ -381,8 +381,8 @@ def test_clients_that_vanish_mid_stream_are_survived(live_server):
 def test_live_game_is_the_played_game():
     """Stepping a LiveGame tick by tick is Game.run: same frames, commands and goals."""
     from antsoccer.config import MatchConfig, RulesConfig
+    from antsoccer.live import record_game
     from antsoccer.match import play_game
-    from antsoccer.viewer.live import record_game
 
     cfg = MatchConfig(rules=RulesConfig(length_s=4))
     a = play_game("gotoball", "braitenberg", 7, cfg, record=True).recording
@@ -399,7 +399,7 @@ def test_live_game_steps_are_the_recorded_game():
     """`watch` steps LiveGame frame by frame; record_game fills arrays: the same game, the
     same table at every tick."""
     from antsoccer.config import MatchConfig, RulesConfig
-    from antsoccer.viewer.live import LiveGame, record_game
+    from antsoccer.live import LiveGame, record_game
 
     cfg = MatchConfig(rules=RulesConfig(length_s=4))
     rec = record_game("braitenberg", "brian", 3, cfg)

@@ -26,6 +26,9 @@ from antsoccer.errors import ConfigError
 
 #: the file that marks a directory as an antsoccer run directory
 RUN_MARKER = ".antsoccer-run"
+#: the meta ``format`` of a results store (:mod:`antsoccer.experiments.store` writes it;
+#: kept here so that recognising a run directory needs nothing above this module)
+RESULTS_FORMAT = "antsoccer-results"
 #: names that an antsoccer run directory may hold before it holds a results database
 _OURS_ANYWAY = {RUN_MARKER, ".lock"}
 
@@ -74,8 +77,6 @@ def atomic_write(path: str | Path, write: Callable, binary: bool = True,
 def is_results_db(path: Path) -> bool:
     """True if `path` is an SQLite file whose meta says it is an antsoccer results store
     (opened read-only: nothing is written)."""
-    from antsoccer.experiments.store import FORMAT
-
     try:
         with path.open("rb") as fh:
             if fh.read(16) != b"SQLite format 3\x00":
@@ -87,7 +88,7 @@ def is_results_db(path: Path) -> bool:
             db.close()
     except (OSError, sqlite3.Error):
         return False
-    return bool(row) and row[0] == FORMAT
+    return bool(row) and row[0] == RESULTS_FORMAT
 
 
 def is_run_dir(path: Path) -> bool:

@@ -319,7 +319,8 @@ class Game:
         result = GameResult(self.seed, self.names[0], self.names[1],
                             int(st.ints[I_WEST_SCORE]), int(st.ints[I_EAST_SCORE]), goals)
         if record:
-            from antsoccer.recording import Recording, game_team_info
+            from antsoccer.recording import Recording
+            from antsoccer.teams.info import game_team_info
 
             result.recording = Recording.from_arrays(
                 self.cfg, self.names, self.seed, rec_robots, rec_ball, rec_score, rec_aux,

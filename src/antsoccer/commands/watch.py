@@ -43,8 +43,8 @@ def add_server_arguments(p) -> None:
 
 
 def run(args) -> int:
+    from antsoccer.live import LiveGame
     from antsoccer.teams.registry import get_team
-    from antsoccer.viewer.live import LiveGame
     from antsoccer.viewer.server import LiveApp, make_server, run_until_interrupted
 
     load_user_teams(args)

@@ -211,7 +211,7 @@ def _recorded_game(team, opponent: str, gseed: int, side: str, match: MatchConfi
     """Play one game of `team` tick by tick, recording the learner's table at every tick;
     the very game (and learning) that ``play_game`` would play.
     (recording, goals [(tick, "west"|"east")], final score (west, east))."""
-    from antsoccer.viewer.live import record_game
+    from antsoccer.live import record_game
 
     s = 0 if side == "west" else 1
     names = ("braitenberg", opponent) if s == 0 else (opponent, "braitenberg")

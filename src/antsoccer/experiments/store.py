@@ -37,9 +37,10 @@ import numpy as np
 
 from antsoccer import __version__
 from antsoccer.errors import AntsoccerError, FileFormatError
+from antsoccer.fileio import RESULTS_FORMAT
 from antsoccer.learning.qlambda import N_ACTIONS
 
-FORMAT = "antsoccer-results"
+FORMAT = RESULTS_FORMAT
 VERSION = 1
 
 SCHEMA = """

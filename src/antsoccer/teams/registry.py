@@ -1,13 +1,19 @@
-"""Team names used by every command: short, case-insensitive, original class names as aliases."""
+"""Team names used by every command: short, case-insensitive, original class names as aliases.
+
+Also the teams of installed packages (entry points of the group ``antsoccer.teams``, see
+:mod:`antsoccer.teams.user`), loaded the first time a name is not found among the
+built-in teams: they are registered here, so the registry needs no module above it.
+"""
 
 from __future__ import annotations
 
+import inspect
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
-from antsoccer.errors import UnknownTeamError
+from antsoccer.errors import ConfigError, UnknownTeamError
 from antsoccer.teams import aik, braitenberg, dispatch, market, schema_demo
 
 
@@ -57,8 +63,6 @@ def register_python_team(cls: type, name: str | None = None, description: str = 
 def get_team(name: str) -> TeamSpec:
     key = str(name).strip().lower()
     if key not in _ALIASES and key:  # perhaps an installed package's team (entry point)
-        from antsoccer.teams.user import load_entry_point_teams
-
         load_entry_point_teams(only=key)
     if key not in _ALIASES:
         raise UnknownTeamError(
@@ -75,10 +79,75 @@ def team_names() -> list[str]:
 
 def all_teams() -> list[TeamSpec]:
     """Every team: built-in, registered, and those of installed packages (entry points)."""
-    from antsoccer.teams.user import load_entry_point_teams
-
     load_entry_point_teams()
     return [_REGISTRY[n] for n in team_names()]
+
+
+# -- users' teams: checked, then registered by name ------------------------------------
+
+ENTRY_POINT_GROUP = "antsoccer.teams"
+_entry_points_loaded = False
+
+
+def check_team_class(cls, where: str) -> type:
+    """`cls` itself if it is a :class:`~antsoccer.teams.base.Team` subclass, else a
+    ConfigError naming `where`."""
+    from antsoccer.teams.base import Team
+
+    if not (inspect.isclass(cls) and issubclass(cls, Team)):
+        raise ConfigError(f"{where} is not a subclass of antsoccer.Team")
+    return cls
+
+
+def register_user_team(cls: type, name: str, where: str) -> TeamSpec:
+    """Register a user's Team subclass under `name` (one word, no commas), refusing a
+    built-in team's name or one another class already holds (ConfigError naming `where`)."""
+    key = name.strip().lower()
+    if not key or "," in key or any(c.isspace() for c in key):
+        raise ConfigError(f"{where}: team name {name!r} must be one word without commas")
+    existing = _REGISTRY.get(_ALIASES.get(key, ""))
+    if existing is not None and existing.python_class is not cls:
+        if existing.python_class is None:
+            raise ConfigError(f"{where}: team name {key!r} is a built-in team's; give the "
+                              "class another `name`")
+        if existing.python_class.__qualname__ != cls.__qualname__:
+            raise ConfigError(f"{where}: team name {key!r} is already taken by "
+                              f"{existing.python_class.__qualname__}")
+    return register_python_team(cls, name=key)
+
+
+def _entry_points():
+    from importlib.metadata import entry_points
+
+    return list(entry_points(group=ENTRY_POINT_GROUP))
+
+
+def load_entry_point_teams(only: str | None = None) -> None:
+    """Register the teams of installed packages (group ``antsoccer.teams``): the one named
+    `only`, or all of them.  A broken entry point named `only` is an error; others are
+    skipped (they belong to packages the user is not asking about)."""
+    global _entry_points_loaded
+    if only is None and _entry_points_loaded:
+        return
+    for ep in _entry_points():
+        if only is not None and ep.name.strip().lower() != only.strip().lower():
+            continue
+        where = f"team {ep.name!r} (entry point {ep.value} of group {ENTRY_POINT_GROUP})"
+        try:
+            cls = ep.load()
+            register_user_team(check_team_class(cls, where), ep.name, where)
+        except ConfigError:
+            if only is not None:
+                raise
+        except Exception as exc:
+            if only is not None:
+                raise UnknownTeamError(f"{where} cannot be loaded: {type(exc).__name__}: "
+                                       f"{exc}".replace("\n", " ")) from None
+    if only is None:
+        _entry_points_loaded = True
+
+
+# -- the built-in teams ----------------------------------------------------------------
 
 
 register(TeamSpec("empty", "no robots at all: the paper's first training stage",

@@ -10,7 +10,8 @@
       chasers = "mypackage.teams:Chasers"
 
   The entry point's name is the team's name; they are loaded the first time a name is
-  not found among the built-in teams, and by ``antsoccer teams``.
+  not found among the built-in teams, and by ``antsoccer teams``
+  (:func:`antsoccer.teams.registry.load_entry_point_teams`).
 
 Loading runs the user's code: only files and packages the user names or installed.
 """
@@ -23,10 +24,8 @@ import inspect
 import sys
 from pathlib import Path
 
-from antsoccer.errors import ConfigError, UnknownTeamError
-
-ENTRY_POINT_GROUP = "antsoccer.teams"
-_entry_points_loaded = False
+from antsoccer.errors import ConfigError
+from antsoccer.teams.registry import check_team_class, register_user_team
 
 
 def _team_classes(module) -> list[type]:
@@ -35,31 +34,6 @@ def _team_classes(module) -> list[type]:
     return [obj for obj in vars(module).values()
             if inspect.isclass(obj) and issubclass(obj, Team) and obj is not Team
             and obj.__module__ == module.__name__]
-
-
-def _check_class(cls, where: str) -> type:
-    from antsoccer.teams.base import Team
-
-    if not (inspect.isclass(cls) and issubclass(cls, Team)):
-        raise ConfigError(f"{where} is not a subclass of antsoccer.Team")
-    return cls
-
-
-def _register(cls: type, name: str, where: str):
-    from antsoccer.teams import registry
-
-    key = name.strip().lower()
-    if not key or "," in key or any(c.isspace() for c in key):
-        raise ConfigError(f"{where}: team name {name!r} must be one word without commas")
-    existing = registry._REGISTRY.get(registry._ALIASES.get(key, ""))
-    if existing is not None and existing.python_class is not cls:
-        if existing.python_class is None:
-            raise ConfigError(f"{where}: team name {key!r} is a built-in team's; give the "
-                              "class another `name`")
-        if existing.python_class.__qualname__ != cls.__qualname__:
-            raise ConfigError(f"{where}: team name {key!r} is already taken by "
-                              f"{existing.python_class.__qualname__}")
-    return registry.register_python_team(cls, name=key)
 
 
 def load_team_module(text: str):
@@ -87,7 +61,7 @@ def load_team_module(text: str):
             found = ", ".join(c.__name__ for c in _team_classes(module)) or "none"
             raise ConfigError(f"{where}: {path} defines no {cls_name!r} (Team subclasses "
                               f"there: {found})")
-        cls = _check_class(getattr(module, cls_name), f"{where}: {cls_name}")
+        cls = check_team_class(getattr(module, cls_name), f"{where}: {cls_name}")
     else:
         classes = _team_classes(module)
         if len(classes) != 1:
@@ -95,40 +69,9 @@ def load_team_module(text: str):
             raise ConfigError(f"{where}: name the class (FILE.py:Class); Team subclasses in "
                               f"{path}: {names}")
         cls = classes[0]
-    return _register(cls, getattr(cls, "name", "") or cls.__name__, where)
+    return register_user_team(cls, getattr(cls, "name", "") or cls.__name__, where)
 
 
 def load_team_modules(texts) -> list:
     """Every ``--team-module`` value (None or a list); returns their TeamSpecs."""
     return [load_team_module(t) for t in (texts or ())]
-
-
-def _entry_points():
-    from importlib.metadata import entry_points
-
-    return list(entry_points(group=ENTRY_POINT_GROUP))
-
-
-def load_entry_point_teams(only: str | None = None) -> None:
-    """Register the teams of installed packages (group ``antsoccer.teams``): the one named
-    `only`, or all of them.  A broken entry point named `only` is an error; others are
-    skipped (they belong to packages the user is not asking about)."""
-    global _entry_points_loaded
-    if only is None and _entry_points_loaded:
-        return
-    for ep in _entry_points():
-        if only is not None and ep.name.strip().lower() != only.strip().lower():
-            continue
-        where = f"team {ep.name!r} (entry point {ep.value} of group {ENTRY_POINT_GROUP})"
-        try:
-            cls = ep.load()
-            _register(_check_class(cls, where), ep.name, where)
-        except ConfigError:
-            if only is not None:
-                raise
-        except Exception as exc:
-            if only is not None:
-                raise UnknownTeamError(f"{where} cannot be loaded: {type(exc).__name__}: "
-                                       f"{exc}".replace("\n", " ")) from None
-    if only is None:
-        _entry_points_loaded = True

@@ -205,7 +205,7 @@ def _frame_json(fr: dict) -> str:
 class LiveApp:
     """Live mode: one game, stepped by a thread at real time x speed; every client of the
     stream sees the same game.  ``make_game()`` returns a fresh
-    :class:`~antsoccer.viewer.live.LiveGame` (called at start and on restart).
+    :class:`~antsoccer.live.LiveGame` (called at start and on restart).
 
     The clock starts when the first client opens the stream (or sends a control): a page
     opened late still sees the kick-off, not "game over"."""

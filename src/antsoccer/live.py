@@ -10,6 +10,9 @@ learning team's table after tick t's decisions (a table update happens in a deci
 :func:`record_game` plays a whole game this way and returns a
 :class:`~antsoccer.recording.Recording` with the optional ``commands``, ``team_info`` and
 ``table`` (the learner's probabilities at every tick) filled in.
+
+It sits beside :mod:`antsoccer.match`, below the experiments and the viewer: the
+curriculum records a training game with it, ``watch`` shows one live.
 """
 
 from __future__ import annotations
@@ -22,7 +25,7 @@ from antsoccer import __version__
 from antsoccer.config import MatchConfig
 from antsoccer.errors import ConfigError
 from antsoccer.match import Game, note_goal, record_commands, record_frame, sized_config
-from antsoccer.recording import FORMAT, VERSION, Recording, game_team_info
+from antsoccer.recording import FORMAT, VERSION, Recording
 from antsoccer.sim.physics import physics_step
 from antsoccer.sim.state import (
     BX,
@@ -36,6 +39,7 @@ from antsoccer.sim.state import (
     RX,
     RY,
 )
+from antsoccer.teams.info import game_team_info
 from antsoccer.teams.registry import get_team
 
 LEARNER = "braitenberg"
