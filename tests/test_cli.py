@@ -67,8 +67,10 @@ def test_record_and_render(tmp_path, capsys):
 
 def test_replay_teambots_json():
     path = log_path("g_GoToBall_BasicTeam")
+    cli("replay-teambots", str(path), "--seed", "2", "--json")  # the cache is warm after it
     out = cli("replay-teambots", str(path), "--seed", "2", "--json")
     assert out.returncode == 0, out.stderr
+    assert out.stderr == ""  # a warm cache compiles nothing: no compile notice
     data = json.loads(out.stdout)
     assert data["ticks_compared"] == 12001
     assert data["first_divergent_tick"] is None

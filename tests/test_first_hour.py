@@ -391,6 +391,25 @@ def test_a_cold_first_game_says_it_is_compiling(tmp_path):
     assert line.startswith("compiling the game loop for brian v schema (first run only")
 
 
+def test_a_cold_replay_says_it_is_compiling(tmp_path):
+    """replay-teambots with an empty numba cache says so (with a warm one it says nothing:
+    tests/test_cli.py::test_replay_teambots_json)."""
+    from conftest import log_path
+
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path / "cache"))
+    proc = subprocess.Popen([sys.executable, "-m", "antsoccer", "replay-teambots",
+                             str(log_path("bs1")), "--seed", "1"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        line = proc.stderr.readline()
+        assert proc.poll() is None
+    finally:
+        proc.kill()
+        proc.communicate()
+    assert line.startswith("compiling the physics to replay ")
+    assert "(first run only, about a minute; later runs load it from the cache)" in line
+
+
 def test_long_commands_print_progress_lines_when_piped(tmp_path):
     env = dict(os.environ, ANTSOCCER_PROGRESS_S="0.05")
     out = cli("reproduce", "--seeds", "1", "--games", "20", "--length", "10", "--opponents",

@@ -41,13 +41,15 @@ def run(args) -> int:
         raise ConfigError("--decisions and --closed-loop need --teams WEST EAST")
     if args.teams:
         west, east = (get_team(t).name for t in args.teams)
-    from antsoccer.notice import SlowNotice
+    from antsoccer.match import COLD_COMPILE_HINT
+    from antsoccer.notice import CompileNotice
     from antsoccer.sim.teambots_log import read_log
 
     log = read_log(args.log)  # a bad log is refused before the notice below
-    # the first run compiles the physics (and the teams): say so if it is slow
-    with SlowNotice(f"replaying {args.log} (the first run compiles the physics, about a "
-                    "minute; later runs load it from the cache)"):
+    # an empty numba cache compiles the physics (and the teams): say so, only then (a warm
+    # cache loads in a second and says nothing, however slow the machine)
+    with CompileNotice(f"compiling the physics to replay {args.log} (first run only, "
+                       f"{COLD_COMPILE_HINT}; later runs load it from the cache)"):
         return _run(args, log, west if args.teams else None, east if args.teams else None)
 
 
