@@ -14,7 +14,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from antsoccer.errors import ConfigError, UnknownTeamError
-from antsoccer.teams import aik, braitenberg, dispatch, market, schema_demo
+from antsoccer.teams import (
+    aik,
+    braitenberg,
+    daveheterog,
+    dispatch,
+    dooghomog,
+    femmebotsheterog,
+    kechze,
+    market,
+    permhomog,
+    schema_demo,
+)
 
 
 def no_memory(cfg, side: int, seed: int):
@@ -171,3 +182,35 @@ register(TeamSpec("braitenberg", "the paper's learning team: force-field actions
 register(TeamSpec("market", "MarketTeam: market-driven roles (attacker, defender, two "
                   "supporters, goalie) on GA-tuned force fields", dispatch.MARKET,
                   aliases=("marketteam",), make_memory=market.make_memory))
+register(TeamSpec("kechze", "Kechze: BrianTeam-style go-behind-the-ball, a goalie on a "
+                  "predicted ball, a goalie-blocker player 4", dispatch.KECHZE,
+                  make_memory=kechze.make_memory))
+register(TeamSpec("mattihetero", "MattiHetero: the closest go round the ball, goalie and "
+                  "wings by number, kicks when a shot evaluator likes the current heading",
+                  dispatch.MATTIHETERO))
+register(TeamSpec("brispec", "BriSpec: BrianTeam with a goal-line goalie (player 0) and a "
+                  "centre-spot forward (player 1)", dispatch.BRISPEC))
+register(TeamSpec("cdteamhetero", "CDTeamHetero: BasicTeam plus a closest-to-ball test; the "
+                  "others on arcs round a point behind the own goal", dispatch.CDTEAMHETERO))
+register(TeamSpec("commteam", "CommTeam: BasicTeam plus a message demo (player 3 tells "
+                  "player 2 it can kick; nothing reads it)", dispatch.COMMTEAM))
+register(TeamSpec("sibheterog", "SibHeteroG: BasicTeam derivative: goal-line goalie, cherry "
+                  "picker, two wings, lead forward", dispatch.SIBHETEROG))
+register(TeamSpec("dooghomog", "DoogHomoG: attack / goalie / goon roles from two closest-to "
+                  "tests; a random heading when stuck over 50 ticks", dispatch.DOOGHOMOG,
+                  make_memory=dooghomog.make_memory))
+register(TeamSpec("doogheterog", "DoogHeteroG: DoogHomoG with a goalie-harassing player 4 "
+                  "(Tocchet) and a stuck limit of 100 ticks", dispatch.DOOGHETEROG,
+                  make_memory=dooghomog.make_memory))
+register(TeamSpec("daveheterog", "DaveHeteroG: offender, goalie and three markers from a "
+                  "greedy allocation; unemployed markers drive in a random direction",
+                  dispatch.DAVEHETEROG, make_memory=daveheterog.make_memory))
+register(TeamSpec("loneforwardteamhomog", "LoneForwardTeamHomoG: the robot nearest the ball "
+                  "(5 % handicap) attacks alone; the rest defend on their goal line",
+                  dispatch.LONEFORWARDTEAMHOMOG))
+register(TeamSpec("permhomog", "PermHomoG: five tactical spots round the ball, assigned by "
+                  "trying all 120 permutations (each robot its own)", dispatch.PERMHOMOG,
+                  make_memory=permhomog.make_memory))
+register(TeamSpec("femmebotsheterog", "FemmeBotsHeteroG: fixed roles (goalkeeper, defender, "
+                  "centre, two attackers at fixed posts) steering one persistent vector each",
+                  dispatch.FEMMEBOTSHETEROG, make_memory=femmebotsheterog.make_memory))
