@@ -7,12 +7,18 @@ of two pairs of teams) can pick the same data file name, and the index can end u
 the other pair's code: a later run would then load the wrong game loop.  Holding an
 exclusive lock on the index (``flock`` on ``INDEX.lock``) around every save and load
 makes each read-modify-write whole.  :func:`install` wraps numba's methods once.
+
+A save that finds no room (a full disk, a file-size limit) is a
+:class:`~antsoccer.errors.DiskFullError` naming the cache file, not numba's bare OSError.
 """
 
 from __future__ import annotations
 
 import contextlib
 import functools
+import os
+
+from antsoccer.fileio import writing
 
 _installed = False
 
@@ -53,7 +59,9 @@ def install() -> bool:
             path = getattr(self, "_index_path", None)
             if path is None:
                 return _original(self, *args, **kwargs)
-            with _locked(path):
+            room = (writing(f"{os.path.dirname(path)} (numba's cache)")
+                    if _original.__name__ == "save" else contextlib.nullcontext())
+            with _locked(path), room:
                 return _original(self, *args, **kwargs)
 
         setattr(IndexDataCacheFile, name, wrapper)

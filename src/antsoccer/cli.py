@@ -91,6 +91,13 @@ def main(argv: list[str] | None = None) -> int:
         sys.stderr.close()
         return 0
     except OSError as exc:  # the system said no: a full disk, a permission, a bad path
+        from antsoccer.fileio import no_room
+
+        if no_room(exc):  # the same line as a DiskFullError's
+            what = f"cannot write {exc.filename}: " if exc.filename else ""
+            print(f"antsoccer {args.command}: error: {what}{no_room(exc)}; free some space "
+                  "(or raise the limit) and run the command again", file=sys.stderr)
+            return 2
         where = f" ({exc.filename})" if exc.filename else ""
         print(f"antsoccer {args.command}: error: {exc.strerror or exc}{where}", file=sys.stderr)
         return 2

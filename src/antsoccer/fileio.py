@@ -10,11 +10,15 @@ refusing to overwrite what is not ours.
 - :func:`check_output_file` does the same for a single output file (``render --out``,
   ``export --out``, ``tournament --out``, ``play --record``): an existing file is replaced
   only when it looks like one we write.
+- :func:`writing` turns a want of room while writing a file (a full disk, a file-size
+  limit, a quota; from the OS or from SQLite) into a
+  :class:`~antsoccer.errors.DiskFullError` that names the file.
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import sqlite3
 import stat
@@ -22,7 +26,7 @@ import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
-from antsoccer.errors import ConfigError
+from antsoccer.errors import ConfigError, DiskFullError
 
 #: the file that marks a directory as an antsoccer run directory
 RUN_MARKER = ".antsoccer-run"
@@ -31,6 +35,43 @@ RUN_MARKER = ".antsoccer-run"
 RESULTS_FORMAT = "antsoccer-results"
 #: names that an antsoccer run directory may hold before it holds a results database
 _OURS_ANYWAY = {RUN_MARKER, ".lock"}
+#: errno values that mean "no room": a full disk, a file-size limit (RLIMIT_FSIZE), a quota
+NO_ROOM_ERRNOS = frozenset({errno.ENOSPC, errno.EFBIG, errno.EDQUOT})
+
+
+def no_room(exc: BaseException) -> str | None:
+    """Why `exc` is a want of room, in words, or None if it is something else.
+
+    An OSError with errno ENOSPC, EFBIG or EDQUOT; an SQLite error SQLITE_FULL ("database
+    or disk is full") or SQLITE_IOERR ("disk I/O error": what SQLite reports when a write
+    fails, a file-size limit included)."""
+    if isinstance(exc, OSError):
+        return {errno.ENOSPC: "no space left on the device",
+                errno.EFBIG: "the file-size limit (ulimit -f) was reached",
+                errno.EDQUOT: "the disk quota was reached"}.get(exc.errno)
+    if isinstance(exc, sqlite3.OperationalError):
+        code = getattr(exc, "sqlite_errorcode", None)
+        base = code & 0xFF if code is not None else None
+        if base == sqlite3.SQLITE_FULL or "disk is full" in str(exc):
+            return "the disk is full (database or disk is full)"
+        if base == sqlite3.SQLITE_IOERR or "disk I/O error" in str(exc):
+            return "the disk is full or a file-size limit was reached (disk I/O error)"
+    return None
+
+
+@contextlib.contextmanager
+def writing(path: str | Path):
+    """Inside, a want of room (see :func:`no_room`) becomes a DiskFullError naming `path`;
+    another OSError without a file name gets `path` as its ``filename``."""
+    try:
+        yield
+    except (OSError, sqlite3.OperationalError) as exc:
+        why = no_room(exc)
+        if why is not None:
+            raise DiskFullError(path, why) from None
+        if isinstance(exc, OSError) and exc.filename is None:
+            exc.filename = str(path)
+        raise
 
 
 def current_umask() -> int:
@@ -55,22 +96,23 @@ def atomic_write(path: str | Path, write: Callable, binary: bool = True,
     which then replaces `path`.  The folder is created when missing.  Returns the path."""
     path = Path(path)
     folder = path.parent if str(path.parent) else Path(".")
-    folder.mkdir(parents=True, exist_ok=True)
-    mode = ordinary_mode(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
-    try:
-        with os.fdopen(fd, "wb" if binary else "w", **({} if binary else {"encoding": "utf-8"})
-                       ) as fh:
-            write(fh)
-            if fsync:
-                fh.flush()
-                os.fsync(fh.fileno())
-        os.chmod(tmp, mode)  # mkstemp made it 0600
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+    with writing(path):  # a full disk names `path`, not the temporary file
+        folder.mkdir(parents=True, exist_ok=True)
+        mode = ordinary_mode(path)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+        try:
+            with os.fdopen(fd, "wb" if binary else "w",
+                           **({} if binary else {"encoding": "utf-8"})) as fh:
+                write(fh)
+                if fsync:
+                    fh.flush()
+                    os.fsync(fh.fileno())
+            os.chmod(tmp, mode)  # mkstemp made it 0600
+            os.replace(tmp, path)
+        except BaseException:
+            with contextlib.suppress(OSError):
+                os.unlink(tmp)
+            raise
     return path
 
 
@@ -121,7 +163,11 @@ def claim_run_dir(path: str | Path, option: str = "--out") -> Path:
         marker = path / RUN_MARKER
         if not marker.exists():
             atomic_write(marker, lambda fh: fh.write("antsoccer run directory\n"), binary=False)
+    except DiskFullError:
+        raise
     except OSError as exc:
+        if no_room(exc):
+            raise DiskFullError(path, no_room(exc)) from None
         raise ConfigError(f"{option} {path}: cannot create a run directory there "
                           f"({exc.strerror or exc}); nothing was written") from None
     return path

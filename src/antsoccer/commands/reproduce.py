@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import shlex
 import sys
+from pathlib import Path
 
 from antsoccer import limits
 from antsoccer.commands.common import progress, workers_argument
@@ -52,7 +53,9 @@ def config_from(args):
 
 
 class InterruptReport:
-    """Ctrl-C: one line saying what is kept and how to go on, then exit code 130."""
+    """Ctrl-C: one line saying what is kept and how to go on, then exit code 130.  A full
+    disk (or a file-size limit): one line naming the file, saying what is kept and how to
+    go on, then exit code 2."""
 
     def __init__(self, out: str):
         self.out = out
@@ -61,12 +64,17 @@ class InterruptReport:
         return self
 
     def __exit__(self, kind, exc, tb):
-        if kind is KeyboardInterrupt:
-            from antsoccer.errors import Interrupted
+        from antsoccer.errors import DiskFullError, Interrupted
 
-            raise Interrupted(f"interrupted; the games played so far are saved in "
-                              f"{self.out}/results.sqlite: run the same command again to "
-                              "resume") from None
+        db = f"{self.out}/results.sqlite"
+        if kind is KeyboardInterrupt:
+            raise Interrupted(f"interrupted; the games played so far are saved in {db}: run "
+                              "the same command again to resume") from None
+        if isinstance(exc, DiskFullError):
+            where = "" if Path(exc.path) == Path(db) else f" in {db}"
+            raise exc.with_hint(f"the games stored so far are kept{where}: free some space "
+                                "(or raise the limit) and run the same command again to "
+                                "resume") from None
         return False
 
 

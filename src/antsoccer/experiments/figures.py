@@ -18,6 +18,7 @@ from antsoccer.experiments.analysis import (
     column,
     diamond_ticks,
 )
+from antsoccer.fileio import writing
 
 ACTION_COLOURS = ("#d62728", "#2ca02c", "#1f77b4", "#9467bd", "#ff7f0e")
 #: the ball: black with a white rim, unlike every action colour
@@ -56,7 +57,8 @@ def figure5(rows: list[dict], stages, out_dir: Path, every: int = 10) -> list[Pa
     fig = figure5_figure(rows, stages, every)
     paths = [out_dir / "figure5.png", out_dir / "figure5.svg"]
     for p in paths:
-        fig.savefig(p, dpi=120)
+        with writing(p):
+            fig.savefig(p, dpi=120)
     plt.close(fig)
     return paths
 
@@ -161,7 +163,8 @@ def formation_figure(formations, stages, out_path: Path) -> Path | None:
         return None
     plt = _pyplot()
     fig = formation_plot(formations, stages)
-    fig.savefig(out_path, dpi=110)
+    with writing(out_path):
+        fig.savefig(out_path, dpi=110)
     plt.close(fig)
     return out_path
 

@@ -26,6 +26,7 @@ from antsoccer.experiments.curriculum import PAPER_STAGES, UnitSpec, game_seed
 from antsoccer.experiments.figures import figure5, formation_figure
 from antsoccer.experiments.runner import make_executor, run_units
 from antsoccer.experiments.store import ResultsStore
+from antsoccer.fileio import atomic_write
 
 PAPER = "paper"
 CARRY_GAMES = 30  # games of the fresh-table baselines (and of the carry-over comparison)
@@ -157,10 +158,11 @@ def write_outputs(store: ResultsStore, out: Path, cfg: ReproduceConfig, wall: fl
             })
         summary["stages"].append({"stage": s, "opponent": opp, "games": games,
                                   "seeds": per_seed})
-    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-    (out / "report.md").write_text(report_text(cfg, stages, stats, rows, fresh, formations,
-                                               wall, workers, executor, goals,
-                                               len(summary["recordings"])))
+    report = report_text(cfg, stages, stats, rows, fresh, formations, wall, workers,
+                         executor, goals, len(summary["recordings"]))
+    for name, text in (("summary.json", json.dumps(summary, indent=2) + "\n"),
+                       ("report.md", report)):
+        atomic_write(out / name, lambda fh, text=text: fh.write(text), binary=False)
     return summary
 
 

@@ -28,6 +28,7 @@ identically and never lists a game whose row is missing.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import sqlite3
 import time
@@ -36,8 +37,8 @@ from pathlib import Path
 import numpy as np
 
 from antsoccer import __version__
-from antsoccer.errors import AntsoccerError, FileFormatError
-from antsoccer.fileio import RESULTS_FORMAT
+from antsoccer.errors import AntsoccerError, DiskFullError, FileFormatError
+from antsoccer.fileio import RESULTS_FORMAT, no_room, writing
 from antsoccer.learning.qlambda import N_ACTIONS
 
 FORMAT = RESULTS_FORMAT
@@ -118,6 +119,8 @@ class ResultsStore:
             meta = dict(self.db.execute("SELECT key, value FROM meta"))
         except sqlite3.OperationalError as exc:
             self._lock.close()
+            if no_room(exc):
+                raise DiskFullError(self.path, no_room(exc)) from None
             if "locked" in str(exc) or "busy" in str(exc):
                 raise AntsoccerError(f"{self.path} is locked by another program; "
                                      "nothing was written") from None
@@ -146,13 +149,27 @@ class ResultsStore:
             self._write_meta(config, command)
             self.config = config
 
+    @contextlib.contextmanager
+    def _transaction(self):
+        """BEGIN ... COMMIT; on a failure ROLLBACK (the rows of a failed chunk are not
+        stored, so a resumed run plays them again).  A full disk or a file-size limit is a
+        :class:`~antsoccer.errors.DiskFullError` naming the database."""
+        with writing(self.path):
+            self.db.execute("BEGIN")
+            try:
+                yield
+                self.db.execute("COMMIT")
+            except BaseException:
+                with contextlib.suppress(sqlite3.Error):
+                    self.db.execute("ROLLBACK")
+                raise
+
     def _write_meta(self, config: dict, command: str) -> None:
         rows = {"format": FORMAT, "version": str(VERSION), "config": json.dumps(config),
                 "package_version": __version__, "created": time.strftime("%Y-%m-%dT%H:%M:%S"),
                 "command": command}
-        self.db.execute("BEGIN")
-        self.db.executemany("INSERT OR REPLACE INTO meta VALUES (?, ?)", rows.items())
-        self.db.execute("COMMIT")
+        with self._transaction():
+            self.db.executemany("INSERT OR REPLACE INTO meta VALUES (?, ?)", rows.items())
 
     @classmethod
     def open_existing(cls, run_dir: str | Path) -> ResultsStore:
@@ -201,13 +218,12 @@ class ResultsStore:
 
     # -- units --------------------------------------------------------------------------
     def start_unit(self, combo: str, seed: int, unit_config: dict, stages) -> None:
-        self.db.execute("BEGIN")
-        self.db.execute(
-            "INSERT OR IGNORE INTO runs VALUES (?, ?, ?, ?, 'running', ?, NULL, NULL)",
-            (combo, seed, json.dumps(unit_config), __version__, time.time()))
-        self.db.executemany("INSERT OR IGNORE INTO stages VALUES (?, ?, ?, ?, ?)",
-                            [(combo, seed, i, o, n) for i, (o, n) in enumerate(stages)])
-        self.db.execute("COMMIT")
+        with self._transaction():
+            self.db.execute(
+                "INSERT OR IGNORE INTO runs VALUES (?, ?, ?, ?, 'running', ?, NULL, NULL)",
+                (combo, seed, json.dumps(unit_config), __version__, time.time()))
+            self.db.executemany("INSERT OR IGNORE INTO stages VALUES (?, ?, ?, ?, ?)",
+                                [(combo, seed, i, o, n) for i, (o, n) in enumerate(stages)])
 
     def unit_status(self, combo: str, seed: int) -> str | None:
         row = self.db.execute("SELECT status FROM runs WHERE combo=? AND seed=?",
@@ -249,21 +265,21 @@ class ResultsStore:
             values.append(tuple(r[c] for c in GAME_COLUMNS))
         q = ckpt.q if ckpt.visits is None else np.hstack([ckpt.q, ckpt.visits])
         q = np.ascontiguousarray(q, dtype="<f8")
-        self.db.execute("BEGIN")
-        self.db.executemany(f"INSERT INTO games VALUES ({', '.join('?' * len(GAME_COLUMNS))})",
-                            values)
-        self.db.execute("INSERT OR REPLACE INTO checkpoints VALUES (?, ?, ?, ?, ?, ?)",
-                        (combo, seed, ckpt.index, ckpt.games_played, q.shape[0], q.tobytes()))
-        for stage, game, data in formations:
-            data = np.ascontiguousarray(data, dtype="<f4")
-            self.db.execute("INSERT OR REPLACE INTO formations VALUES (?, ?, ?, ?, ?, ?, ?)",
-                            (combo, seed, stage, game, data.shape[0], data.shape[1],
-                             data.tobytes()))
-        for stage, played, table in getattr(formations, "stage_tables", ()):
-            t = np.ascontiguousarray(table, dtype="<f8")
-            self.db.execute("INSERT OR REPLACE INTO stage_tables VALUES (?, ?, ?, ?, ?, ?)",
-                            (combo, seed, stage, played, t.shape[0], t.tobytes()))
-        self.db.execute("COMMIT")
+        with self._transaction():
+            self.db.executemany(
+                f"INSERT INTO games VALUES ({', '.join('?' * len(GAME_COLUMNS))})", values)
+            self.db.execute("INSERT OR REPLACE INTO checkpoints VALUES (?, ?, ?, ?, ?, ?)",
+                            (combo, seed, ckpt.index, ckpt.games_played, q.shape[0],
+                             q.tobytes()))
+            for stage, game, data in formations:
+                data = np.ascontiguousarray(data, dtype="<f4")
+                self.db.execute("INSERT OR REPLACE INTO formations VALUES (?, ?, ?, ?, ?, ?, ?)",
+                                (combo, seed, stage, game, data.shape[0], data.shape[1],
+                                 data.tobytes()))
+            for stage, played, table in getattr(formations, "stage_tables", ()):
+                t = np.ascontiguousarray(table, dtype="<f8")
+                self.db.execute("INSERT OR REPLACE INTO stage_tables VALUES (?, ?, ?, ?, ?, ?)",
+                                (combo, seed, stage, played, t.shape[0], t.tobytes()))
 
     def stage_table(self, combo: str, seed: int, stage: int):
         """The Checkpoint (index 0) holding unit (combo, seed)'s table after `stage`, or None
@@ -284,12 +300,11 @@ class ResultsStore:
         return sorted((self.path.parent / RECORDINGS).rglob("*.npz"), key=natural_key)
 
     def finish_unit(self, combo: str, seed: int) -> None:
-        self.db.execute("BEGIN")
-        wall = self.db.execute("SELECT COALESCE(SUM(wall_s), 0) FROM games WHERE combo=? AND "
-                               "seed=?", (combo, seed)).fetchone()[0]
-        self.db.execute("UPDATE runs SET status='done', finished=?, wall_s=? WHERE combo=? AND "
-                        "seed=?", (time.time(), wall, combo, seed))
-        self.db.execute("COMMIT")
+        with self._transaction():
+            wall = self.db.execute("SELECT COALESCE(SUM(wall_s), 0) FROM games WHERE combo=? "
+                                   "AND seed=?", (combo, seed)).fetchone()[0]
+            self.db.execute("UPDATE runs SET status='done', finished=?, wall_s=? WHERE combo=? "
+                            "AND seed=?", (time.time(), wall, combo, seed))
 
     # -- reading ------------------------------------------------------------------------
     def games(self, combo: str | None = None) -> list[dict]:
