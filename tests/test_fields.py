@@ -198,3 +198,42 @@ def test_pretests_change_no_force(x, y, sphere):
         assert F.repulsion(px, py, sphere, 0.1) == _repulsion_plain(px, py, sphere, 0.1)
     assert F.walls_repulsion(x, y, L, W, G, CX, CY, CR, sphere, 0.05) == _walls_plain(
         x, y, sphere, 0.05)
+
+
+# -- the variants MarketTeam steers by ---------------------------------------------------
+
+
+def test_weighted_repulsion_pushes_along_the_away_vector_by_gain():
+    # the point 0.21 m East of the robot: away vector (-0.21, 0); halfway in: magnitude 0.5
+    fx, fy = F.weighted_repulsion(-0.21, 0.0, 0.30, 0.12, 2.0)
+    assert (fx, fy) == pytest.approx((-1.0, 0.0))  # gain 2 x 0.5, towards -x
+    assert F.weighted_repulsion(-0.21, 0.0, 0.30, 0.12, 1.0) == pytest.approx(
+        F.repulsion(0.21, 0.0, 0.30, 0.12))  # the same field as the learning team's
+    assert F.weighted_repulsion(0.30, 0.0, 0.30, 0.12, 1.0) == (0.0, 0.0)  # at S: none
+    assert F.weighted_repulsion(0.0, 0.0, 0.30, 0.12, 1.0) == (0.0, 0.0)  # no direction
+
+
+def test_walls_field_is_walls_repulsion_with_the_corner_cut_given():
+    args = (L, W, G, CX, CY, CR, 0.15, 0.06)
+    x, y = 1.25, 0.65  # in a corner disc's sphere
+    reach = CR + 0.15
+    assert F.walls_field(x, y, *args, reach * reach * 1.1) == F.walls_repulsion(x, y, *args)
+    fx, fy = F.walls_field(x, y, *args, 0.0)  # every corner cut off: only the walls push
+    assert (fx, fy) == (-F.repulsion_magnitude(L - x, 0.15, 0.06),
+                        -F.repulsion_magnitude(W - y, 0.15, 0.06))
+    assert (fx, fy) != F.walls_repulsion(x, y, *args)
+
+
+def test_approach_field_with_u_and_p_given():
+    u = (1.0, 0.0)
+    # the same field as circular_approach when P is computed the same way
+    for bx, by in ((1.0, 0.3), (0.2, 0.01), (-0.15, 0.05), (0.05, -0.12)):
+        want = F.circular_approach(bx, by, bx + 1.0, by, *APPROACH)
+        got = F.approach_field(bx, by, *u, bx - 0.10, by, 0.30, 0.15, 0.10, APPROACH[4])
+        assert got == want
+    # ramp 0: far from the ball the pull to P does not fade, and is +x on P itself
+    fx, fy = F.approach_field(1.0, 0.0, *u, 0.05, 0.0, 0.30, 0.15, 0.0, APPROACH[4])
+    assert (fx, fy) == (1.0, 0.0)
+    assert F.approach_field(1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.30, 0.15, 0.0, 0.9) == (1.0, 0.0)
+    assert F.approach_field(1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.30, 0.15, 0.1, 0.9) == (0.0, 0.0)
+    assert F.unit(0.0, 0.0) == (1.0, 0.0) and F.unit(0.0, -2.0) == (0.0, -1.0)

@@ -13,7 +13,7 @@ from antsoccer.errors import ConfigError, FileFormatError
 from antsoccer.match import Game
 from antsoccer.sim.physics import physics_step
 from antsoccer.teams import dispatch, market
-from antsoccer.teams import market_params as MP
+from antsoccer.teams.market import params as MP
 from antsoccer.teams.registry import get_team
 
 L, W = 1.37, 0.7625

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import builtins
 import json
+import shlex
 
 import numpy as np
 import pytest
@@ -11,7 +12,7 @@ import pytest
 from antsoccer.cli import main
 from antsoccer.errors import ConfigError
 from antsoccer.experiments import ga
-from antsoccer.teams import market_params as MP
+from antsoccer.teams.market import params as MP
 
 pytest.importorskip("deap")
 
@@ -128,3 +129,20 @@ def test_genes_map_onto_the_bounds():
     np.testing.assert_allclose(ga.to_params([1.0] * MP.N_PARAMS), MP.UPPER, rtol=1e-15)
     MP.check_vector(ga.to_params([1.0] * MP.N_PARAMS))  # always inside the bounds
     MP.check_vector(ga.to_params([-0.5 if i % 2 else 1.5 for i in range(MP.N_PARAMS)]))
+
+
+@pytest.mark.slow
+def test_the_recorded_run_writes_the_packaged_defaults(tmp_path):
+    """The GA run named in the package's market_default.json, run again, writes that file's
+    parameters and provenance: MarketTeam's games, and the GA, are what they were (about two
+    minutes on two cores)."""
+    v, prov = MP.default_document()
+    args = shlex.split(prov["command"])
+    assert args[:3] == ["antsoccer", "tune", "market"]
+    out = tmp_path / "p.json"
+    assert main([*args[1:], "--out", str(out), "--checkpoint", str(tmp_path / "c.json")]) == 0
+    w, again = MP.load_with_provenance(out)
+    np.testing.assert_array_equal(w, v)
+    again.pop("package_version")
+    prov.pop("package_version")
+    assert again == prov

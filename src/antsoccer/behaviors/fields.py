@@ -1,8 +1,12 @@
-"""Force fields for the learning team: small compiled functions on Cartesian vectors.
+"""Force fields: small compiled functions on Cartesian vectors, for every team that steers
+by fields (the learning team's actions, MarketTeam's behaviours).
 
 The two Braitenberg primitives of ``shared/spec/learning-team.md`` section 1, "move towards
 a point" (aggression) and "move away from a point" (fear), plus the fields that are always
-added (robots, walls) and the circular approach of the paper's Fig. 1.
+added (robots, walls) and the circular approach of the paper's Fig. 1.  Where two teams
+weigh a field in a different order of operations (MarketTeam's games were tuned with its
+own), the variant is a parameter or a sibling here, so that each keeps its games bit for
+bit and the logic still lives once.
 
 Conventions: every vector is a pair ``(x, y)`` in metres (or, for a force, dimensionless:
 a force of length 1 means "full speed"), in any frame whose axes are the field's (the
@@ -30,6 +34,15 @@ from antsoccer.sim.vec import CLEAR
 
 #: a force no longer than this is zero: the robot stops (:func:`to_command`)
 ZERO_FORCE = 1e-12
+
+
+@njit(cache=True)
+def unit(dx, dy):
+    """(dx, dy) scaled to length 1; (1, 0) for the zero vector."""
+    d = math.sqrt(dx * dx + dy * dy)
+    if d <= 0.0:
+        return 1.0, 0.0
+    return dx / d, dy / d
 
 
 @njit(cache=True)
@@ -66,6 +79,19 @@ def repulsion(dx, dy, sphere, safety):
 
 
 @njit(cache=True)
+def weighted_repulsion(ax, ay, sphere, safety, gain):
+    """`gain` times the repulsion from a point, in MarketTeam's arithmetic: (ax, ay) is the
+    vector *from the point to the robot* (the way the push goes), and the push is
+    ``gain * magnitude / d`` times it, for ``0 < d^2 < S^2`` (else none)."""
+    d2 = ax * ax + ay * ay
+    if not 0.0 < d2 < sphere * sphere:
+        return 0.0, 0.0
+    d = math.sqrt(d2)
+    m = gain * repulsion_magnitude(d, sphere, safety) / d
+    return m * ax, m * ay
+
+
+@njit(cache=True)
 def spring_away(dx, dy, sphere, safety):
     """"Away from" extended beyond the sphere as a pull back: magnitude (S - d) / (S - s)
     clipped to [-1, 1] (positive = away).  Used by support to keep a distance to the ball."""
@@ -96,7 +122,21 @@ def walls_repulsion(x, y, half_length, half_width, goal_half_width, corner_x, co
 
     The end walls do not push inside the goal mouth (``|y| < goal_half_width``): there is
     no wall there, and an attacker must be able to follow the ball into the goal.
+    A corner is skipped beyond ``(corner_radius + sphere)^2 * CLEAR`` (squared distance to
+    its centre), where it surely cannot push; see :func:`walls_field`.
     """
+    reach = corner_radius + sphere
+    return walls_field(x, y, half_length, half_width, goal_half_width, corner_x, corner_y,
+                       corner_radius, sphere, safety, reach * reach * CLEAR)
+
+
+@njit(cache=True)
+def walls_field(x, y, half_length, half_width, goal_half_width, corner_x, corner_y,
+                corner_radius, sphere, safety, corner_cut2):
+    """:func:`walls_repulsion` with the corners' cut given: a corner disc whose centre is
+    at a squared distance of `corner_cut2` or more is skipped (MarketTeam's cut is
+    ``(corner_radius + sphere)^2`` exactly); nearer, it pushes when the gap to its rim is
+    under the sphere."""
     fx = 0.0
     fy = 0.0
     if abs(y) >= goal_half_width:
@@ -104,15 +144,13 @@ def walls_repulsion(x, y, half_length, half_width, goal_half_width, corner_x, co
         fx += repulsion_magnitude(x + half_length, sphere, safety)
     fy -= repulsion_magnitude(half_width - y, sphere, safety)
     fy += repulsion_magnitude(y + half_width, sphere, safety)
-    reach = corner_radius + sphere
-    far = reach * reach * CLEAR  # beyond: dc - corner_radius >= sphere, no push
     for i in range(4):
         cx = corner_x if i < 2 else -corner_x
         cy = corner_y if i % 2 == 0 else -corner_y
         dx = x - cx
         dy = y - cy
         d2 = dx * dx + dy * dy
-        if d2 > far:
+        if d2 >= corner_cut2:
             continue
         dc = math.sqrt(d2)
         gap = dc - corner_radius
@@ -124,7 +162,7 @@ def walls_repulsion(x, y, half_length, half_width, goal_half_width, corner_x, co
 
 
 @njit(cache=True)
-def _univector(px, py, ux, uy):
+def univector(px, py, ux, uy):
     """Unit heading at the robot, which is at (px, py) relative to a point Q, such that it
     arrives at Q moving along the unit vector u: u rotated by 2 phi, phi being the angle
     of the robot round Q measured from -u (the circle through the robot that touches the
@@ -147,17 +185,8 @@ def circular_approach(bx, by, ax, ay, approach_radius, circle_radius, behind_dis
     """Arrive at the ball (at bx, by) facing the aim point (at ax, ay); a unit-length field.
 
     u is the unit vector from the ball to the aim point, P the point ``behind_distance``
-    behind the ball on the ball-aim line, phi the angle of the robot round the ball
-    measured from -u (phi = 0: right behind, |phi| = pi: in front).
-
-    - far (distance to the ball > ``approach_radius``): attraction to P;
-    - near, inside the cone behind the ball (cos phi >= ``cos_cone``): drive through the
-      ball along the circle that touches the ball-aim line at the ball (see
-      :func:`_univector`), so the push goes towards the aim point;
-    - near, behind P but outside the cone: the same kind of curve to P, which the robot
-      reaches facing the aim point;
-    - near, on the wrong side (ahead of P): circle round the ball the shortest way
-      (tangential field), pulled onto the circle of ``circle_radius``, without touching it.
+    behind the ball on the ball-aim line (the field itself: :func:`approach_field`).  A
+    ball on the aim point gives the attraction to the ball.
     """
     ux = ax - bx
     uy = ay - by
@@ -166,20 +195,41 @@ def circular_approach(bx, by, ax, ay, approach_radius, circle_radius, behind_dis
         return attraction(bx, by, ramp)
     ux /= lu
     uy /= lu
+    return approach_field(bx, by, ux, uy, bx - behind_distance * ux, by - behind_distance * uy,
+                          approach_radius, circle_radius, ramp, cos_cone)
+
+
+@njit(cache=True)
+def approach_field(bx, by, ux, uy, px, py, approach_radius, circle_radius, ramp, cos_cone):
+    """The circular approach of the paper's Fig. 1, a unit-length field: the robot arrives
+    at the ball moving along the unit vector (ux, uy).
+
+    (bx, by): robot -> ball; (px, py): robot -> P, the point behind the ball on the line
+    of u (the caller computes it, in its own frame and order of operations); phi is the
+    angle of the robot round the ball measured from -u (phi = 0: right behind).
+
+    - far (distance to the ball > ``approach_radius``): attraction to P with `ramp`
+      (``ramp <= 0``: no fading, unit length right up to P, and +x on P itself);
+    - near, inside the cone behind the ball (cos phi >= ``cos_cone``): drive through the
+      ball along the circle that touches the ball-aim line at the ball (see
+      :func:`univector`), so the push goes towards the aim;
+    - near, behind P but outside the cone: the same kind of curve to P, which the robot
+      reaches facing along u;
+    - near, on the wrong side (ahead of P): circle round the ball the shortest way
+      (tangential field), pulled onto the circle of ``circle_radius``, without touching it.
+    """
     d = math.sqrt(bx * bx + by * by)
-    pbx = bx - behind_distance * ux  # the robot -> P vector
-    pby = by - behind_distance * uy
     if d > approach_radius:
-        return attraction(pbx, pby, ramp)
+        return attraction(px, py, ramp) if ramp > 0.0 else unit(px, py)
     if d <= 0.0:
         return ux, uy
     rx = -bx / d  # unit: ball -> robot
     ry = -by / d
     c = -(ux * rx + uy * ry)  # cos(phi)
     if c >= cos_cone:
-        return _univector(-bx, -by, ux, uy)
-    if -(ux * -pbx + uy * -pby) >= 0.0:  # behind P's perpendicular
-        return _univector(-pbx, -pby, ux, uy)
+        return univector(-bx, -by, ux, uy)
+    if -(ux * -px + uy * -py) >= 0.0:  # behind P's perpendicular
+        return univector(-px, -py, ux, uy)
     s = -ux * ry + uy * rx  # sin(phi)
     if s >= 0.0:  # turn towards phi = 0: clockwise round the ball when phi > 0
         tx, ty = ry, -rx
@@ -187,10 +237,7 @@ def circular_approach(bx, by, ax, ay, approach_radius, circle_radius, behind_dis
         tx, ty = -ry, rx
     e = (d - circle_radius) / circle_radius
     e = min(1.0, max(-1.0, e))
-    fx = tx - e * rx
-    fy = ty - e * ry
-    n = math.sqrt(fx * fx + fy * fy)
-    return fx / n, fy / n
+    return unit(tx - e * rx, ty - e * ry)  # never zero: t is a unit vector across r
 
 
 @njit(cache=True)

@@ -73,7 +73,7 @@ def run(args) -> int:
     if args.team.strip().lower() not in ("market", "marketteam"):
         raise ConfigError(f"only MarketTeam can be tuned (team 'market'), got {args.team!r}")
     from antsoccer.experiments import ga
-    from antsoccer.teams import market_params as MP
+    from antsoccer.teams.market import params as MP
 
     ga.require_deap()
     args.against_list = limits.names_list(args.against, "--against")

@@ -1,6 +1,6 @@
 """The MarketTeam tuner: a genetic algorithm (DEAP) over the parameter vector.
 
-- **Genes**: the :mod:`~antsoccer.teams.market_params` vector scaled to [0, 1] per slot
+- **Genes**: the :mod:`~antsoccer.teams.market.params` vector scaled to [0, 1] per slot
   (``lower + g * (upper - lower)``), so the bounded operators act alike on every slot.
 - **Fitness**: the mean goal difference (MarketTeam minus opponent) over seeded games
   against a panel of teams, every seed played once on each side, with the same seeds for
@@ -40,7 +40,7 @@ import numpy as np
 
 from antsoccer import __version__
 from antsoccer.errors import ConfigError, FileFormatError
-from antsoccer.teams import market_params as MP
+from antsoccer.teams.market import params as MP
 
 CHECKPOINT_FORMAT = "antsoccer-ga-checkpoint"
 CHECKPOINT_VERSION = 1

@@ -30,8 +30,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -39,6 +37,7 @@ from pathlib import Path
 import numpy as np
 
 from antsoccer.errors import ConfigError, FileFormatError
+from antsoccer.fileio import atomic_write  # keeps the umask / the old file's mode
 
 FORMAT = "antsoccer-market-params"
 VERSION = 1
@@ -206,22 +205,8 @@ def parse(doc, where: str = "parameter file") -> tuple[np.ndarray, dict]:
 
 def save(path, values, provenance: dict | None = None) -> Path:
     """Write a parameter file atomically; returns its path."""
-    path = Path(path)
     text = json.dumps(document(values, provenance), indent=2) + "\n"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        from antsoccer.fileio import ordinary_mode
-
-        os.chmod(tmp, ordinary_mode(path))  # mkstemp makes it 0600; keep umask / old mode
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return path
+    return atomic_write(path, lambda fh: fh.write(text), binary=False)
 
 
 def load_with_provenance(path) -> tuple[np.ndarray, dict]:
