@@ -84,8 +84,8 @@ def run_game(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps, goals):
     own loop holding only those two teams' code, which runs 1.3-2x faster than one loop
     holding every team's.  Call it through ``game_loop``, which skips the dispatcher's
     slow path for literal arguments.  It holds no recording code either: the recorder's
-    branches, never taken, slowed the loop in five of the six bench cases (README,
-    "Speed"); :func:`run_recorded_game` is the recording loop.
+    branches, never taken, slowed the loop in five of the six bench cases
+    (docs/performance.md); :func:`run_recorded_game` is the recording loop.
     """
     n_goals = 0
     while st.ints[I_TICK] < ph.n_ticks:
@@ -195,7 +195,7 @@ def _first_run_notice(west: str, east: str, record: bool = False):
                          on_print=lambda: _NOTICED_PAIRS.add(key))
 
 
-#: what the first game of a pair costs with an empty numba cache (measured, README)
+#: what the first game of a pair costs with an empty numba cache (measured: docs/performance.md)
 COLD_COMPILE_HINT = "about a minute"
 
 

@@ -121,7 +121,7 @@ VARIANTS = (
             "learning kappa 0.5"),
     Variant("G9", {**_T, "action_gap": 0.9}, "defaults + once and bounded, advantage "
             "learning kappa 0.9"),
-    # what the paper's whole hyper-parameter study (README) pointed at: coarse grids and
+    # what the paper's whole hyper-parameter study (docs/reproduce.md) pointed at: coarse grids and
     # small K scored the most goals over its three stages
     Variant("S_gd2x2", {**DEFAULT, "grid_rows": 2, "grid_cols": 2}, "defaults, GD = 2x2"),
     Variant("S_k04", {**DEFAULT, "exploration_k": 0.4}, "defaults, K = 0.4"),

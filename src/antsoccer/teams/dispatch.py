@@ -11,7 +11,7 @@ Where the team id is a compile-time constant, its kernel is inlined into
 the parts of the physics step into :func:`~antsoccer.sim.physics.physics_step`: numba
 passes a tuple of arrays as all its fields, so each call with the ``WorldState`` and
 ``Physics`` tuples stored 70-110 words of arguments (inlined, the physics step runs 1.7x
-faster and MarketTeam's decision 3x: README, "Speed").
+faster and MarketTeam's decision 3x: docs/performance.md).
 """
 
 from numba import njit, types

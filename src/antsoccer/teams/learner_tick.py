@@ -33,7 +33,7 @@ Layouts (one for both callers):
 The per-robot steps, and the sensing, the state and the actions they use, are inlined
 into their callers (``inline="always"``): numba passes the ``WorldState`` and ``Physics``
 tuples to a called function field by field, and inlining saved ~30 % of the team's
-time (README, "Speed").
+time (docs/performance.md).
 
 Time: ``now`` and ``lp[L_INTERVAL]`` share one unit, the caller's clock (the team counts
 ms of game time, the environment ticks), and ``ri[:, RI_LAST]`` holds ``now`` at the
