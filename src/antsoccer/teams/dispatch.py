@@ -29,8 +29,10 @@ from antsoccer.teams import (
     daveheterog,
     doogheterog,
     dooghomog,
+    dteam,
     femmebotsheterog,
     gotoball,
+    junteamheterog,
     kechze,
     loneforwardteamhomog,
     market,
@@ -38,6 +40,7 @@ from antsoccer.teams import (
     null,
     permhomog,
     schema_demo,
+    schemanewhetero,
     sibheterog,
 )
 
@@ -58,14 +61,17 @@ _KERNELS = {
     BRISPEC: brispec.decide,
     CDTEAMHETERO: cdteamhetero.decide,
     COMMTEAM: commteam.decide,
+    DTEAM: dteam.decide,
     DAVEHETEROG: daveheterog.decide,
     DOOGHETEROG: doogheterog.decide,
     DOOGHOMOG: dooghomog.decide,
     FEMMEBOTSHETEROG: femmebotsheterog.decide,
+    JUNTEAMHETEROG: junteamheterog.decide,
     KECHZE: kechze.decide,
     LONEFORWARDTEAMHOMOG: loneforwardteamhomog.decide,
     MATTIHETERO: mattihetero.decide,
     PERMHOMOG: permhomog.decide,
+    SCHEMANEWHETERO: schemanewhetero.decide,
     SIBHETEROG: sibheterog.decide,
 }
 #: each team id's kernel, inlined where the id is a compile-time constant (the same Python

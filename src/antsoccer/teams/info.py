@@ -60,6 +60,7 @@ def _braitenberg_info(cfg, side, memory):
 
 
 register_team_info("braitenberg", _braitenberg_info)
+register_team_info("braitenberg-fresh", _braitenberg_info)
 
 
 def team_info_of(name: str, cfg=None, side: int = 0, memory=None, team=None) -> dict | None:

@@ -20,12 +20,16 @@ from antsoccer.teams import (
     daveheterog,
     dispatch,
     dooghomog,
+    dteam,
     femmebotsheterog,
+    junteamheterog,
     kechze,
     market,
     permhomog,
     schema_demo,
+    schemanewhetero,
 )
+from antsoccer.teams.statics import Statics
 
 
 def no_memory(cfg, side: int, seed: int):
@@ -41,7 +45,9 @@ class TeamSpec:
     team_id: compiled kernel id (see :mod:`antsoccer.teams.dispatch`), or -1 for a Python team;
     robots: forced team size (the empty field has 0), or None for the match's size;
     make_memory: (cfg, side, seed) -> (float64[:], int64[:]) the team's memory for one game;
-    python_class: the :class:`~antsoccer.teams.base.Team` subclass of a Python team.
+    python_class: the :class:`~antsoccer.teams.base.Team` subclass of a Python team;
+    statics: the memory slots that hold Java static fields, which both sides share when
+    the team plays itself (:mod:`antsoccer.teams.statics`), or None.
     """
 
     name: str
@@ -51,6 +57,7 @@ class TeamSpec:
     robots: int | None = None
     make_memory: Callable = no_memory
     python_class: type | None = None
+    statics: Statics | None = None
 
 
 _REGISTRY: dict[str, TeamSpec] = {}
@@ -176,9 +183,13 @@ register(TeamSpec("brian", "BrianTeam: homogeneous dribblers that shoot from nea
                   dispatch.BRIAN, aliases=("brianteam",)))
 register(TeamSpec("aik", "AIKHomoG: attackers with free-direction aiming, force-field supporters",
                   dispatch.AIK, aliases=("aikhomog",), make_memory=aik.make_memory))
-register(TeamSpec("braitenberg", "the paper's learning team: force-field actions chosen by "
-                  "Q(lambda) (fresh uniform table unless trained)", dispatch.BRAITENBERG,
-                  aliases=("braitenbergteam", "learner"), make_memory=braitenberg.make_memory))
+register(TeamSpec("braitenberg", "the paper's learning team, trained: the packaged table "
+                  "(default curriculum), frozen and greedy", dispatch.BRAITENBERG,
+                  aliases=("braitenbergteam", "learner", "trained"),
+                  make_memory=braitenberg.make_memory))
+register(TeamSpec("braitenberg-fresh", "the paper's learning team from a fresh uniform table, "
+                  "learning online within each game", dispatch.BRAITENBERG,
+                  aliases=("fresh",), make_memory=braitenberg.make_fresh_memory))
 register(TeamSpec("market", "MarketTeam: market-driven roles (attacker, defender, two "
                   "supporters, goalie) on GA-tuned force fields", dispatch.MARKET,
                   aliases=("marketteam",), make_memory=market.make_memory))
@@ -214,3 +225,13 @@ register(TeamSpec("permhomog", "PermHomoG: five tactical spots round the ball, a
 register(TeamSpec("femmebotsheterog", "FemmeBotsHeteroG: fixed roles (goalkeeper, defender, "
                   "centre, two attackers at fixed posts) steering one persistent vector each",
                   dispatch.FEMMEBOTSHETEROG, make_memory=femmebotsheterog.make_memory))
+register(TeamSpec("dteam", "DTeam: fixed roles (goalie, backup, goalie-marker, driver, centre) "
+                  "with get-behind approaches and reflexive avoidance", dispatch.DTEAM,
+                  make_memory=dteam.make_memory, statics=dteam.STATICS))
+register(TeamSpec("junteamheterog", "JunTeamHeteroG: a stopper on the opposing keeper, two "
+                  "centres, two dribblers; a one-way kick latch per robot",
+                  dispatch.JUNTEAMHETEROG, make_memory=junteamheterog.make_memory,
+                  statics=junteamheterog.STATICS))
+register(TeamSpec("schemanewhetero", "SchemaNewHetero: SchemaDemo with a 3-bit state (behind, "
+                  "closest, ball inside me) and a goalie; dribbles downfield in state 7",
+                  dispatch.SCHEMANEWHETERO, make_memory=schemanewhetero.make_memory))
