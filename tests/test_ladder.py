@@ -183,8 +183,9 @@ def test_default_teams_are_every_built_in_team_with_robots():
     teams = ladder.default_teams()
     assert "empty" not in teams and {"null", "market", "braitenberg", "brian"} <= set(teams)
     assert set(ladder.ladder_teams()) <= set(teams)
-    assert len(teams) == sum(1 for s in registry._REGISTRY.values()
-                             if s.python_class is None and s.robots != 0)
+    compiled = [s for s in registry._REGISTRY.values() if s.python_class is None and
+                s.robots != 0]
+    assert len(teams) == len({s.team_id for s in compiled})  # each kernel once
     assert ladder.origin("DoogHomoG") == "ladder" and ladder.origin("aik") == "classic"
     assert ladder.origin("market") == "paper"
 

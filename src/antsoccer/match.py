@@ -39,6 +39,7 @@ from antsoccer.specialise import SpecialisedCache
 from antsoccer.teams.base import Team, build_view
 from antsoccer.teams.dispatch import decide_both, team_decision
 from antsoccer.teams.registry import TeamSpec, get_team
+from antsoccer.teams.statics import game_memories
 
 MAX_GOALS = 4096
 
@@ -84,8 +85,8 @@ def run_game(st, ph, spots, wid, eid, wf, wi, ef, ei, aux, mates, opps, goals):
     own loop holding only those two teams' code, which runs 1.3-2x faster than one loop
     holding every team's.  Call it through ``game_loop``, which skips the dispatcher's
     slow path for literal arguments.  It holds no recording code either: the recorder's
-    branches, never taken, slowed the loop in five of the six bench cases (README,
-    "Speed"); :func:`run_recorded_game` is the recording loop.
+    branches, never taken, slowed the loop in five of the six bench cases
+    (docs/performance.md); :func:`run_recorded_game` is the recording loop.
     """
     n_goals = 0
     while st.ints[I_TICK] < ph.n_ticks:
@@ -195,7 +196,7 @@ def _first_run_notice(west: str, east: str, record: bool = False):
                          on_print=lambda: _NOTICED_PAIRS.add(key))
 
 
-#: what the first game of a pair costs with an empty numba cache (measured, README)
+#: what the first game of a pair costs with an empty numba cache (measured: docs/performance.md)
 COLD_COMPILE_HINT = "about a minute"
 
 
@@ -219,20 +220,18 @@ class Game:
         init_world(self.st, self.ph, self.spots, self.seed)
         self.specs = []
         self.objs = []
-        self.mems = []
         for side, team in enumerate((west, east)):
             spec, obj = _resolve(team)
             self.specs.append(spec)
             self.objs.append(obj)
-            if memories is not None and memories[side] is not None:
-                self.mems.append(memories[side])
-            elif spec is not None and obj is None:
-                self.mems.append(spec.make_memory(cfg, side, self.seed))
-            else:
-                self.mems.append((np.zeros(1), np.zeros(1, np.int64)))
             if obj is not None:
                 obj.reset("west" if side == 0 else "east",
                           cfg.west_size if side == 0 else cfg.east_size, self.seed)
+        # built-in teams' memories, with the statics both sides share when a team plays
+        # itself (antsoccer.teams.statics); a Python team keeps its own state
+        self.mems = game_memories(
+            cfg, [s if o is None else None for s, o in zip(self.specs, self.objs)],
+            self.seed, memories if memories is not None else (None, None))
         self.names = [team_label(west), team_label(east)]
         self.aux = np.zeros((max(n, 1), 2), np.int64)
         self.mates = np.zeros((max(n, 1), 4))
@@ -319,7 +318,8 @@ class Game:
         result = GameResult(self.seed, self.names[0], self.names[1],
                             int(st.ints[I_WEST_SCORE]), int(st.ints[I_EAST_SCORE]), goals)
         if record:
-            from antsoccer.recording import Recording, game_team_info
+            from antsoccer.recording import Recording
+            from antsoccer.teams.info import game_team_info
 
             result.recording = Recording.from_arrays(
                 self.cfg, self.names, self.seed, rec_robots, rec_ball, rec_score, rec_aux,

@@ -37,7 +37,8 @@ resamples = limits.bounded_int(0, 100_000, "a number of bootstrap resamples")
 def add_arguments(p) -> None:
     p.add_argument("--teams", default=None, metavar="T1,T2,...",
                    help="comma-separated registry names (default: every built-in team with "
-                        "robots: the twenty TeamBots teams, null, market and braitenberg)")
+                        "robots, each kernel once: the twenty TeamBots teams, null, market "
+                        "and braitenberg)")
     p.add_argument("--games", type=limits.games, default=20, metavar="N",
                    help="games per pair, half with each team as West (even; default 20)")
     seed_argument(p, "the ladder's seed: every game's seed derives from it (default 0)")

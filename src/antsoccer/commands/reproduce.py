@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import shlex
 import sys
+from pathlib import Path
 
 from antsoccer import limits
 from antsoccer.commands.common import progress, workers_argument
@@ -22,7 +23,11 @@ def add_arguments(p) -> None:
     p.add_argument("--seeds", type=limits.seeds, default=None,
                    help=f"independent seeds, 1..{limits.MAX_SEEDS} (default 8; 4 with --quick)")
     p.add_argument("--games", type=limits.games, default=None, metavar="N",
-                   help="games per stage (default 300, the paper's; 150 with --quick)")
+                   help="games per stage, every stage (default: 300, the paper's, with 1,500 "
+                        "against BrianTeam; 150 with --quick); --games 300 is the paper's "
+                        "budget")
+    p.add_argument("--brian-games", type=limits.games, default=None, metavar="N",
+                   help="games of the BrianTeam stage (overrides --games for it)")
     p.add_argument("--length", type=limits.game_seconds, default=120.0, metavar="SECONDS",
                    help=f"game length, at most {limits.MAX_GAME_SECONDS:g} (default 120, the "
                         "paper's)")
@@ -44,15 +49,19 @@ def config_from(args):
 
     opponents = tuple(get_team(o).name for o in limits.names_list(args.opponents, "--opponents"))
     LearnerConfig().with_params(args.param)  # validate now: a clear error before any work
-    base = ReproduceConfig.quick() if args.quick else ReproduceConfig()
+    base = ReproduceConfig.quick() if args.quick else ReproduceConfig.default()
+    brian = args.brian_games or (None if args.games else base.brian_games)
     return ReproduceConfig(seeds=args.seeds or base.seeds,
                            games_per_stage=args.games or base.games_per_stage,
                            length_s=args.length, learner=tuple(args.param),
-                           opponents=opponents or base.opponents, eval_games=base.eval_games)
+                           opponents=opponents or base.opponents, eval_games=base.eval_games,
+                           unseen_games=base.unseen_games, brian_games=brian)
 
 
 class InterruptReport:
-    """Ctrl-C: one line saying what is kept and how to go on, then exit code 130."""
+    """Ctrl-C: one line saying what is kept and how to go on, then exit code 130.  A full
+    disk (or a file-size limit): one line naming the file, saying what is kept and how to
+    go on, then exit code 2."""
 
     def __init__(self, out: str):
         self.out = out
@@ -61,12 +70,17 @@ class InterruptReport:
         return self
 
     def __exit__(self, kind, exc, tb):
-        if kind is KeyboardInterrupt:
-            from antsoccer.errors import Interrupted
+        from antsoccer.errors import DiskFullError, Interrupted
 
-            raise Interrupted(f"interrupted; the games played so far are saved in "
-                              f"{self.out}/results.sqlite: run the same command again to "
-                              "resume") from None
+        db = f"{self.out}/results.sqlite"
+        if kind is KeyboardInterrupt:
+            raise Interrupted(f"interrupted; the games played so far are saved in {db}: run "
+                              "the same command again to resume") from None
+        if isinstance(exc, DiskFullError):
+            where = "" if Path(exc.path) == Path(db) else f" in {db}"
+            raise exc.with_hint(f"the games stored so far are kept{where}: free some space "
+                                "(or raise the limit) and run the same command again to "
+                                "resume") from None
         return False
 
 
@@ -82,7 +96,8 @@ def run(args) -> int:
     command = "antsoccer " + " ".join(shlex.quote(a) for a in sys.argv[1:])
     workers = args.workers or default_workers()
     say(f"reproduce: {cfg.seeds} seeds x {len(cfg.opponents)} stages "
-        f"({', '.join(cfg.opponents)}) x {cfg.games_per_stage} games of {cfg.length_s:g} s, "
+        f"({', '.join(f'{o} {cfg.stage_games(o)}' for o in cfg.opponents)} games) of "
+        f"{cfg.length_s:g} s, "
         f"{total:,} games in all on {workers} worker(s), into {out}")
     with InterruptReport(out), progress() as bar:
         task = bar.add_task(f"reproduce -> {out}", total=total)
@@ -117,6 +132,21 @@ def run(args) -> int:
             print(f"  {st['opponent']:<10} score-rate first {k} games "
                   f"{sum(first) / n:+.2f}  last {k} games {sum(last) / n:+.2f}  "
                   f"({n} seed{'s' if n != 1 else ''})")
-    for g in summary["goals"]:
-        print(f"  goal {g['claim']}: {g['holds']}")
+    box, fresh = summary["packaged_vs_brian"], summary["fresh_vs_brian"]
+    if box["games"]:
+        print(f"  frozen v BrianTeam on {box['games']} evaluation games: the trained team in "
+              f"the box (braitenberg) {box['mean_score_rate']:+.2f}, this run's tables "
+              f"{fresh['mean_score_rate']:+.2f}")
+    if summary["unseen"]:
+        better = sum(u["tables"] >= u["always_attack"] for u in summary["unseen"])
+        print(f"  against {len(summary['unseen'])} teams never trained on: the tables score "
+              f"at least what everyone-always-attacks does against {better} (report.md)")
+    if cfg.resolves_goals:
+        for g in summary["goals"]:
+            print(f"  goal {g['claim']}: {g['holds']}")
+    else:
+        print(f"  the learning goals are measured in report.md but not judged at this size "
+              f"({cfg.seeds} seeds x {cfg.games_per_stage} games a stage); `antsoccer "
+              f"reproduce` (8 seeds, 300 games a stage and 1,500 against BrianTeam, about 5 "
+              f"minutes on 2 cores) resolves them")
     return 0

@@ -108,7 +108,8 @@ def ladder_section() -> str:
                          f"(rank {r['rank']})")
         lines.append(f"| {k} | `{team}` | " + " | ".join(cells) + " |")
     cmds = "; ".join(f"`{ladders[n]['command']}`" for n in lengths)
-    lines.append(f"\n`braitenberg` is the learning team with a fresh table.  Made by {cmds}, "
+    lines.append(f"\n`braitenberg` is the learning team with its packaged trained table "
+                 f"(`braitenberg-fresh`, a fresh one, is not in the ladder).  Made by {cmds}, "
                  "then `python -m antsoccer.experiments.ladder --publish RUN_DIR...`; a "
                  "team's neighbours within its interval are as strong as it.\n")
     return "\n".join(lines)

@@ -52,13 +52,18 @@ LADDER_IDS = frozenset(range(dispatch.BRISPEC, dispatch.SIBHETEROG + 1))
 
 
 def default_teams() -> list[str]:
-    """Every built-in team that fields robots (all but the empty field), by name: the
-    twenty TeamBots teams, NullTeam, MarketTeam and the learning team, and any built-in
-    team registered later.  Users' Python teams join only by name (--teams)."""
+    """Every built-in team that fields robots (all but the empty field), by name, each
+    compiled team once: the twenty TeamBots teams, NullTeam, MarketTeam and the learning
+    team, and any built-in team registered later.  A second name of one kernel with
+    another memory (``braitenberg-fresh``: the learner with a fresh table) and users'
+    Python teams join only by name (--teams)."""
     from antsoccer.teams import registry
 
-    return sorted(s.name for s in registry._REGISTRY.values()
-                  if s.python_class is None and s.robots != 0)
+    first = {}
+    for s in registry._REGISTRY.values():  # registration order: the first name of a kernel
+        if s.python_class is None and s.robots != 0:
+            first.setdefault(s.team_id, s.name)
+    return sorted(first.values())
 
 
 def ladder_teams() -> list[str]:

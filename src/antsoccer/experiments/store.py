@@ -12,13 +12,15 @@ Tables (plain SQLite; read them with ``sqlite3`` or ``pandas.read_sql``):
   score_rate, own_goal_ticks, opp_goal_ticks, action_counts, decisions, explored, wall_s)``:
   one row per game; goal ticks and action counts are JSON lists.
 - ``checkpoints(combo, seed, next_index, games_played, q)``: the learner after the last
-  stored game (q: float64 bytes, little endian, n_states rows of the 5 Q values and then
-  the 5 visit counts), written in the same transaction as the games, so a killed run
-  resumes exactly where its rows end.
+  stored game (q: float64 bytes, little endian, n_states rows of the 5 Q values, the 5
+  visit counts and, for a learner that averages, the 5 values of its policy table),
+  written in the same transaction as the games, so a killed run resumes exactly where its
+  rows end.
 - ``formations(combo, seed, stage, game, n_ticks, n_players, data)``: each field player's
   (action, dx, dy) relative to the ball per tick (float32 bytes), for the formation study.
 - ``stage_tables(combo, seed, stage, games_played, n_states, q)``: the learner's table at
-  the end of each stage (an evaluation unit starts from one of them).
+  the end of each stage, with its policy table after the Q values when it averages (an
+  evaluation unit starts from one of them).
 - ``pair_games(west, east, game, game_seed, west_goals, east_goals, west_goal_ticks,
   east_goal_ticks, wall_s)``: one row per game between two fixed teams (``antsoccer
   ladder``): game ``game`` of the pair with ``west`` as West; goal ticks are JSON lists.
@@ -31,6 +33,7 @@ identically and never lists a game whose row is missing.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import sqlite3
 import time
@@ -39,10 +42,11 @@ from pathlib import Path
 import numpy as np
 
 from antsoccer import __version__
-from antsoccer.errors import AntsoccerError, FileFormatError
+from antsoccer.errors import AntsoccerError, DiskFullError, FileFormatError
+from antsoccer.fileio import RESULTS_FORMAT, no_room, writing
 from antsoccer.learning.qlambda import N_ACTIONS
 
-FORMAT = "antsoccer-results"
+FORMAT = RESULTS_FORMAT
 VERSION = 1
 
 SCHEMA = """
@@ -128,6 +132,8 @@ class ResultsStore:
             meta = dict(self.db.execute("SELECT key, value FROM meta"))
         except sqlite3.OperationalError as exc:
             self._lock.close()
+            if no_room(exc):
+                raise DiskFullError(self.path, no_room(exc)) from None
             if "locked" in str(exc) or "busy" in str(exc):
                 raise AntsoccerError(f"{self.path} is locked by another program; "
                                      "nothing was written") from None
@@ -156,13 +162,27 @@ class ResultsStore:
             self._write_meta(config, command)
             self.config = config
 
+    @contextlib.contextmanager
+    def _transaction(self):
+        """BEGIN ... COMMIT; on a failure ROLLBACK (the rows of a failed chunk are not
+        stored, so a resumed run plays them again).  A full disk or a file-size limit is a
+        :class:`~antsoccer.errors.DiskFullError` naming the database."""
+        with writing(self.path):
+            self.db.execute("BEGIN")
+            try:
+                yield
+                self.db.execute("COMMIT")
+            except BaseException:
+                with contextlib.suppress(sqlite3.Error):
+                    self.db.execute("ROLLBACK")
+                raise
+
     def _write_meta(self, config: dict, command: str) -> None:
         rows = {"format": FORMAT, "version": str(VERSION), "config": json.dumps(config),
                 "package_version": __version__, "created": time.strftime("%Y-%m-%dT%H:%M:%S"),
                 "command": command}
-        self.db.execute("BEGIN")
-        self.db.executemany("INSERT OR REPLACE INTO meta VALUES (?, ?)", rows.items())
-        self.db.execute("COMMIT")
+        with self._transaction():
+            self.db.executemany("INSERT OR REPLACE INTO meta VALUES (?, ?)", rows.items())
 
     @classmethod
     def open_existing(cls, run_dir: str | Path) -> ResultsStore:
@@ -211,13 +231,12 @@ class ResultsStore:
 
     # -- units --------------------------------------------------------------------------
     def start_unit(self, combo: str, seed: int, unit_config: dict, stages) -> None:
-        self.db.execute("BEGIN")
-        self.db.execute(
-            "INSERT OR IGNORE INTO runs VALUES (?, ?, ?, ?, 'running', ?, NULL, NULL)",
-            (combo, seed, json.dumps(unit_config), __version__, time.time()))
-        self.db.executemany("INSERT OR IGNORE INTO stages VALUES (?, ?, ?, ?, ?)",
-                            [(combo, seed, i, o, n) for i, (o, n) in enumerate(stages)])
-        self.db.execute("COMMIT")
+        with self._transaction():
+            self.db.execute(
+                "INSERT OR IGNORE INTO runs VALUES (?, ?, ?, ?, 'running', ?, NULL, NULL)",
+                (combo, seed, json.dumps(unit_config), __version__, time.time()))
+            self.db.executemany("INSERT OR IGNORE INTO stages VALUES (?, ?, ?, ?, ?)",
+                                [(combo, seed, i, o, n) for i, (o, n) in enumerate(stages)])
 
     def unit_status(self, combo: str, seed: int) -> str | None:
         row = self.db.execute("SELECT status FROM runs WHERE combo=? AND seed=?",
@@ -233,10 +252,9 @@ class ResultsStore:
         if row is None:
             return None
         q = np.frombuffer(row[3], dtype="<f8").reshape(row[2], -1).copy()
-        if q.shape[1] == 2 * N_ACTIONS:  # Q values, then visit counts
-            return Checkpoint(int(row[0]), int(row[1]), q[:, :N_ACTIONS].copy(),
-                              q[:, N_ACTIONS:].copy())
-        return Checkpoint(int(row[0]), int(row[1]), q)
+        # Q values, then (when carried) visit counts, then (when averaging) the policy
+        parts = [q[:, i:i + N_ACTIONS].copy() for i in range(0, q.shape[1], N_ACTIONS)]
+        return Checkpoint(int(row[0]), int(row[1]), *parts)
 
     def add_games(self, rows: list[dict], ckpt, formations=()) -> None:
         """Rows of consecutive games of one unit and the checkpoint after them, atomically.
@@ -257,23 +275,24 @@ class ResultsStore:
             for key in ("own_goal_ticks", "opp_goal_ticks", "action_counts"):
                 r[key] = json.dumps(r[key])
             values.append(tuple(r[c] for c in GAME_COLUMNS))
-        q = ckpt.q if ckpt.visits is None else np.hstack([ckpt.q, ckpt.visits])
+        q = np.hstack([x for x in (ckpt.q, ckpt.visits, ckpt.policy) if x is not None])
         q = np.ascontiguousarray(q, dtype="<f8")
-        self.db.execute("BEGIN")
-        self.db.executemany(f"INSERT INTO games VALUES ({', '.join('?' * len(GAME_COLUMNS))})",
-                            values)
-        self.db.execute("INSERT OR REPLACE INTO checkpoints VALUES (?, ?, ?, ?, ?, ?)",
-                        (combo, seed, ckpt.index, ckpt.games_played, q.shape[0], q.tobytes()))
-        for stage, game, data in formations:
-            data = np.ascontiguousarray(data, dtype="<f4")
-            self.db.execute("INSERT OR REPLACE INTO formations VALUES (?, ?, ?, ?, ?, ?, ?)",
-                            (combo, seed, stage, game, data.shape[0], data.shape[1],
-                             data.tobytes()))
-        for stage, played, table in getattr(formations, "stage_tables", ()):
-            t = np.ascontiguousarray(table, dtype="<f8")
-            self.db.execute("INSERT OR REPLACE INTO stage_tables VALUES (?, ?, ?, ?, ?, ?)",
-                            (combo, seed, stage, played, t.shape[0], t.tobytes()))
-        self.db.execute("COMMIT")
+        with self._transaction():
+            self.db.executemany(
+                f"INSERT INTO games VALUES ({', '.join('?' * len(GAME_COLUMNS))})", values)
+            self.db.execute("INSERT OR REPLACE INTO checkpoints VALUES (?, ?, ?, ?, ?, ?)",
+                            (combo, seed, ckpt.index, ckpt.games_played, q.shape[0],
+                             q.tobytes()))
+            for stage, game, data in formations:
+                data = np.ascontiguousarray(data, dtype="<f4")
+                self.db.execute("INSERT OR REPLACE INTO formations VALUES (?, ?, ?, ?, ?, ?, ?)",
+                                (combo, seed, stage, game, data.shape[0], data.shape[1],
+                                 data.tobytes()))
+            for stage, played, table, policy in getattr(formations, "stage_tables", ()):
+                t = table if policy is None else np.hstack([table, policy])
+                t = np.ascontiguousarray(t, dtype="<f8")
+                self.db.execute("INSERT OR REPLACE INTO stage_tables VALUES (?, ?, ?, ?, ?, ?)",
+                                (combo, seed, stage, played, t.shape[0], t.tobytes()))
 
     def stage_table(self, combo: str, seed: int, stage: int):
         """The Checkpoint (index 0) holding unit (combo, seed)'s table after `stage`, or None
@@ -285,7 +304,8 @@ class ResultsStore:
         if row is None:
             return None
         q = np.frombuffer(row[2], dtype="<f8").reshape(row[1], -1).copy()
-        return Checkpoint(0, int(row[0]), q)
+        policy = q[:, N_ACTIONS:].copy() if q.shape[1] == 2 * N_ACTIONS else None
+        return Checkpoint(0, int(row[0]), q[:, :N_ACTIONS].copy(), policy=policy)
 
     def recordings(self) -> list[Path]:
         """The recorded games in the run directory, in the viewer's (natural) order."""
@@ -294,12 +314,11 @@ class ResultsStore:
         return sorted((self.path.parent / RECORDINGS).rglob("*.npz"), key=natural_key)
 
     def finish_unit(self, combo: str, seed: int) -> None:
-        self.db.execute("BEGIN")
-        wall = self.db.execute("SELECT COALESCE(SUM(wall_s), 0) FROM games WHERE combo=? AND "
-                               "seed=?", (combo, seed)).fetchone()[0]
-        self.db.execute("UPDATE runs SET status='done', finished=?, wall_s=? WHERE combo=? AND "
-                        "seed=?", (time.time(), wall, combo, seed))
-        self.db.execute("COMMIT")
+        with self._transaction():
+            wall = self.db.execute("SELECT COALESCE(SUM(wall_s), 0) FROM games WHERE combo=? "
+                                   "AND seed=?", (combo, seed)).fetchone()[0]
+            self.db.execute("UPDATE runs SET status='done', finished=?, wall_s=? WHERE combo=? "
+                            "AND seed=?", (time.time(), wall, combo, seed))
 
     # -- reading ------------------------------------------------------------------------
     def games(self, combo: str | None = None) -> list[dict]:
@@ -332,10 +351,9 @@ class ResultsStore:
             return
         values = [tuple(json.dumps(r[c]) if c.endswith("_ticks") else r[c]
                         for c in PAIR_GAME_COLUMNS) for r in rows]
-        self.db.execute("BEGIN")
-        self.db.executemany(f"INSERT INTO pair_games VALUES "
-                            f"({', '.join('?' * len(PAIR_GAME_COLUMNS))})", values)
-        self.db.execute("COMMIT")
+        with self._transaction():
+            self.db.executemany(f"INSERT INTO pair_games VALUES "
+                                f"({', '.join('?' * len(PAIR_GAME_COLUMNS))})", values)
 
     def pair_games(self) -> list[dict]:
         """Every stored pair game, ordered by (west, east, game)."""

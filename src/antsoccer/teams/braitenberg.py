@@ -42,6 +42,9 @@ fmem float64:
   [F_LANES, +LT.LANES)   scratch of the team's drive commands (``learner_tick.act_all``)
   [imem[IM_OFF_Q], +S*A)        the Q table, entry s * 5 + a
   [imem[IM_OFF_N], +S*A)        visit counts of the entries (the count-based step size)
+  [imem[IM_OFF_P], +S*A)        the table the robots act on: Q itself while learning; the
+                                running average P of Q over games when frozen (stored
+                                after the visit counts when ``policy_average_games`` > 0)
   [imem[IM_OFF_E], +NMAX*S*A)   eligibility traces, one block of S*A per robot
   [imem[IM_OFF_RF], +NMAX*RF)   per-robot floats, [NMAX, RF] (``learner_tick.RF_*``)
 imem int64:
@@ -64,14 +67,15 @@ from antsoccer.config import MAX_TEAM_SIZE
 from antsoccer.errors import ConfigError
 from antsoccer.learning import qlambda as QL
 from antsoccer.learning.config import LearnerConfig
+from antsoccer.learning.packaged import packaged_table
 from antsoccer.learning.rewards import apply_delayed, apply_delayed_once, history_push
 from antsoccer.learning.table import UNKNOWN_VISITS, ExperienceTable
 from antsoccer.sim.sensing import team_range, time_ms
 from antsoccer.sim.state import I_TICK
 from antsoccer.teams import learner_tick as LT
 
-LAYOUT_VERSION = 5  # 3: the visit counts after the Q table; 4: lists of live traces;
-# 5: the scratch of LT.act_all before the Q table
+LAYOUT_VERSION = 6  # 3: the visit counts after the Q table; 4: lists of live traces;
+# 5: the scratch of LT.act_all before the Q table; 6: the policy table after the counts
 N_ACT = QL.N_ACTIONS
 NMAX = MAX_TEAM_SIZE  # robots a memory can serve (any team size up to this)
 
@@ -93,7 +97,8 @@ I_TEAM = 20  # LT.TI slots: the per-team state of the tick (LT.TI_*)
 IM_ACTION_COUNT = 24  # 6 slots: decisions per action (5 = goalie, unused) this game
 IM_OFF_N = 30  # offset of the visit counts in fmem
 IM_OFF_ACTIVE = 31  # offset of the per-robot lists of live traces in imem
-I_HEADER = 32
+IM_OFF_P = 32  # offset in fmem of the table the robots act on (set by LearningTeam.memory)
+I_HEADER = 33
 
 # per-robot blocks: imem[IM_OFF_RI:][:NMAX * RI] and fmem[IM_OFF_RF:][:NMAX * RF], viewed
 # as [NMAX, RI] / [NMAX, RF] (slots LT.RI_* / LT.RF_*)
@@ -206,6 +211,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
     forced = imem[IM_FORCED]
     learning = imem[IM_FREEZE] == 0 and forced < 0
     q = fmem[oq:oq + sa]
+    policy = fmem[imem[IM_OFF_P]:imem[IM_OFF_P] + sa]  # what the robots act on
     visits = fmem[imem[IM_OFF_N]:imem[IM_OFF_N] + sa]
     counted = fmem[LT.L_COUNTED] != 0.0
     ri, rf, tf, ti = _blocks(fmem, imem)
@@ -230,7 +236,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
             else:
                 if eps < 0.0:
                     eps = QL.epsilon_at(fmem[LT.L_K], t_ms / 1000.0, fmem[LT.L_TAU])
-                a2, explored = QL.choose(q, s_now, N_ACT, eps, imem, IM_RNG)
+                a2, explored = QL.choose(policy, s_now, N_ACT, eps, imem, IM_RNG)
             act = ri[i, LT.RI_ACTION]
             if ri[i, LT.RI_PENDING] != 0:
                 # the reward is counted also when frozen or forced (diagnostics)
@@ -274,14 +280,15 @@ def _sizes(config: LearnerConfig):
     sa = ns * N_ACT
     off_q = F_HEADER
     off_n = off_q + sa
-    off_e = off_n + sa
+    off_p = off_n + sa
+    off_e = off_p + sa
     off_rf = off_e + NMAX * sa
     f_len = off_rf + NMAX * RF
     off_ri = I_HEADER
     off_hist = off_ri + NMAX * RI
     off_active = off_hist + NMAX * config.history_size
     i_len = off_active + NMAX * (1 + sa)
-    return off_q, off_n, off_e, off_rf, f_len, off_ri, off_hist, off_active, i_len
+    return off_q, off_n, off_p, off_e, off_rf, f_len, off_ri, off_hist, off_active, i_len
 
 
 class LearningTeam:
@@ -302,7 +309,7 @@ class LearningTeam:
         self.config = config or LearnerConfig()
         self.freeze = bool(freeze)
         self.games_played = 0
-        (off_q, off_n, off_e, off_rf, f_len, off_ri, off_hist, off_active,
+        (off_q, off_n, off_p, off_e, off_rf, f_len, off_ri, off_hist, off_active,
          i_len) = _sizes(self.config)
         self.fmem = np.zeros(f_len)
         self.imem = np.zeros(i_len, np.int64)
@@ -316,6 +323,8 @@ class LearningTeam:
         im[IM_NMAX] = NMAX
         im[IM_OFF_Q] = off_q
         im[IM_OFF_N] = off_n
+        self._off_p = off_p if c.policy_average_games > 0 else off_q
+        im[IM_OFF_P] = off_q  # a learning team acts on Q; a frozen one on P (memory())
         im[IM_OFF_E] = off_e
         im[IM_OFF_RF] = off_rf
         im[IM_OFF_RI] = off_ri
@@ -324,6 +333,7 @@ class LearningTeam:
         self.fmem[: LT.LP] = LT.learner_params(c)  # the team's clock: ms of game time
         QL.seed_rng(self.imem, IM_RNG, 0)
         self.table[:] = c.initial_q
+        self.policy[:] = c.initial_q
         if table is not None:
             self.set_table(table)
 
@@ -344,20 +354,37 @@ class LearningTeam:
             self.config.n_states, N_ACT)
 
     @property
+    def policy(self) -> np.ndarray:
+        """Live view of the values the team fields, float64[n_states, 5]: the running
+        average of :attr:`table` over games (``policy_average_games``; what a frozen team
+        acts on), or the table itself when averaging is off."""
+        off = self._off_p
+        return self.fmem[off: off + self.config.n_states * N_ACT].reshape(
+            self.config.n_states, N_ACT)
+
+    @property
+    def averaging(self) -> bool:
+        return self.config.policy_average_games > 0
+
+    @property
     def probabilities(self) -> np.ndarray:
-        return QL.probabilities(self.table, self.config.prob_eps)
+        """The normalised values of :attr:`policy` (what the robots act on)."""
+        return QL.probabilities(self.policy, self.config.prob_eps)
 
     def experience_table(self) -> ExperienceTable:
         return ExperienceTable(self.config, self.table.copy(), self.games_played,
-                               self.visits.copy())
+                               self.visits.copy(),
+                               self.policy.copy() if self.averaging else None)
 
     def set_table(self, table) -> None:
         if isinstance(table, (str, bytes)) or hasattr(table, "__fspath__"):
             table = ExperienceTable.load(table, expect=self.config)
+        policy = None
         if isinstance(table, ExperienceTable):
             table.check_compatible(self.config)
             self.games_played = table.games_played
             q = table.q
+            policy = table.policy
             self.visits[:] = UNKNOWN_VISITS if table.visits is None else table.visits
         else:
             q = np.asarray(table, dtype=np.float64)
@@ -365,6 +392,8 @@ class LearningTeam:
             raise ConfigError(f"table shape {q.shape} does not fit GD {self.config.gd} "
                               f"(expected {(self.config.n_states, N_ACT)})")
         self.table[:] = q
+        if self.averaging:  # a table without a policy: the robots start acting on Q
+            self.policy[:] = q if policy is None else policy
 
     def save(self, path):
         return self.experience_table().save(path)
@@ -389,6 +418,9 @@ class LearningTeam:
             if n > NMAX:
                 raise ConfigError(f"the learning team supports at most {NMAX} robots, got {n}")
         self.imem[IM_FREEZE] = 1 if self.freeze else 0
+        # learning, the robots act on Q (the paper's on-policy Q(lambda)); frozen, on the
+        # running average P when there is one: the average is what the team fields
+        self.imem[IM_OFF_P] = self._off_p if self.freeze else self.imem[IM_OFF_Q]
         self.imem[IM_FORCED] = self.config.forced_action
         self.imem[IM_GAMES] = self.games_played
         QL.seed_rng(self.imem, IM_RNG, int(seed) * 2 + int(side))
@@ -396,10 +428,15 @@ class LearningTeam:
         return self.fmem, self.imem
 
     def game_done(self) -> None:
-        """Count one game played with :meth:`memory` (not when frozen or forced)."""
+        """Count one game played with :meth:`memory` (not when frozen or forced), and move
+        the policy towards the table: P += (Q - P) / min(games, H) (a plain average over
+        the first H games, then an exponential one over about H games)."""
         if not self.freeze and self.config.forced_action < 0:
             self.games_played += 1
             self.imem[IM_GAMES] = self.games_played
+            if self.averaging:
+                self.policy[:] += (self.table - self.policy) / min(
+                    self.games_played, self.config.policy_average_games)
 
     def stats(self) -> dict:
         """Counters of the last game (decisions, explorations, updates, rewards)."""
@@ -420,8 +457,31 @@ class LearningTeam:
         }
 
 
+def frozen_team(table: ExperienceTable) -> LearningTeam:
+    """The team that plays ``table`` as evaluated: greedy (K = 0) on the values its robots
+    act on (:attr:`ExperienceTable.acted`), no learning."""
+    return LearningTeam(frozen_config(table.config), table.acted, freeze=True)
+
+
+def frozen_config(config: LearnerConfig) -> LearnerConfig:
+    return config.with_(exploration_k=0.0, policy_average_games=0.0)
+
+
+@lru_cache(maxsize=1)
+def _packaged() -> tuple[LearnerConfig, np.ndarray]:
+    table = packaged_table()
+    return frozen_config(table.config), table.acted
+
+
 def make_memory(cfg, side: int, seed: int):
-    """Registry hook: a fresh learner (uniform table, default config) for one game."""
+    """Registry hook of ``braitenberg``: the packaged trained table, frozen and greedy."""
+    config, acted = _packaged()
+    return LearningTeam(config, acted, freeze=True).memory(cfg, side, seed)
+
+
+def make_fresh_memory(cfg, side: int, seed: int):
+    """Registry hook of ``braitenberg-fresh``: a fresh learner (uniform table, default
+    config) for one game, learning online."""
     return LearningTeam(_default_config()).memory(cfg, side, seed)
 
 

@@ -11,7 +11,7 @@ Where the team id is a compile-time constant, its kernel is inlined into
 the parts of the physics step into :func:`~antsoccer.sim.physics.physics_step`: numba
 passes a tuple of arrays as all its fields, so each call with the ``WorldState`` and
 ``Physics`` tuples stored 70-110 words of arguments (inlined, the physics step runs 1.7x
-faster and MarketTeam's decision 3x: README, "Speed").
+faster and MarketTeam's decision 3x: docs/performance.md).
 """
 
 from numba import njit, types
@@ -29,8 +29,10 @@ from antsoccer.teams import (
     daveheterog,
     doogheterog,
     dooghomog,
+    dteam,
     femmebotsheterog,
     gotoball,
+    junteamheterog,
     kechze,
     loneforwardteamhomog,
     market,
@@ -38,6 +40,7 @@ from antsoccer.teams import (
     null,
     permhomog,
     schema_demo,
+    schemanewhetero,
     sibheterog,
 )
 
@@ -58,14 +61,17 @@ _KERNELS = {
     BRISPEC: brispec.decide,
     CDTEAMHETERO: cdteamhetero.decide,
     COMMTEAM: commteam.decide,
+    DTEAM: dteam.decide,
     DAVEHETEROG: daveheterog.decide,
     DOOGHETEROG: doogheterog.decide,
     DOOGHOMOG: dooghomog.decide,
     FEMMEBOTSHETEROG: femmebotsheterog.decide,
+    JUNTEAMHETEROG: junteamheterog.decide,
     KECHZE: kechze.decide,
     LONEFORWARDTEAMHOMOG: loneforwardteamhomog.decide,
     MATTIHETERO: mattihetero.decide,
     PERMHOMOG: permhomog.decide,
+    SCHEMANEWHETERO: schemanewhetero.decide,
     SIBHETEROG: sibheterog.decide,
 }
 #: each team id's kernel, inlined where the id is a compile-time constant (the same Python

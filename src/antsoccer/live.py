@@ -10,6 +10,9 @@ learning team's table after tick t's decisions (a table update happens in a deci
 :func:`record_game` plays a whole game this way and returns a
 :class:`~antsoccer.recording.Recording` with the optional ``commands``, ``team_info`` and
 ``table`` (the learner's probabilities at every tick) filled in.
+
+It sits beside :mod:`antsoccer.match`, below the experiments and the viewer: the
+curriculum records a training game with it, ``watch`` shows one live.
 """
 
 from __future__ import annotations
@@ -22,7 +25,7 @@ from antsoccer import __version__
 from antsoccer.config import MatchConfig
 from antsoccer.errors import ConfigError
 from antsoccer.match import Game, note_goal, record_commands, record_frame, sized_config
-from antsoccer.recording import FORMAT, VERSION, Recording, game_team_info
+from antsoccer.recording import FORMAT, VERSION, Recording
 from antsoccer.sim.physics import physics_step
 from antsoccer.sim.state import (
     BX,
@@ -36,16 +39,19 @@ from antsoccer.sim.state import (
     RX,
     RY,
 )
+from antsoccer.teams.info import game_team_info
 from antsoccer.teams.registry import get_team
 
 LEARNER = "braitenberg"
+LEARNERS = (LEARNER, "braitenberg-fresh")  #: the names that play a LearningTeam
 
 
-def _learner(table, side: int):
-    from antsoccer.teams.braitenberg import LearningTeam
+def _learner(table, name: str):
+    from antsoccer.learning.packaged import packaged_table
+    from antsoccer.teams.braitenberg import LearningTeam, frozen_team
 
-    if table is None:
-        return LearningTeam()
+    if table is None:  # braitenberg: the packaged table, frozen; braitenberg-fresh: learning
+        return frozen_team(packaged_table()) if name == LEARNER else LearningTeam()
     path = Path(table)
     if not path.is_file():
         raise ConfigError(f"--table {str(table)!r}: no such file (an experience table written "
@@ -67,12 +73,12 @@ class LiveGame:
                  table=None, learner: tuple | None = None):
         specs = [get_team(west), get_team(east)]
         names = [s.name for s in specs]
-        learner_sides = [s for s in (0, 1) if names[s] == LEARNER]
+        learner_sides = [s for s in (0, 1) if names[s] in LEARNERS]
         if table is not None and not learner_sides:
             raise ConfigError(f"--table is for the learning team ({LEARNER}); neither "
                               f"{names[0]} nor {names[1]} takes a table")
         cfg = sized_config(config or MatchConfig(), *names)
-        self.learners = {s: _learner(table, s) for s in learner_sides}
+        self.learners = {s: _learner(table, names[s]) for s in learner_sides}
         if learner is not None:
             side, team = learner
             if side not in learner_sides:
