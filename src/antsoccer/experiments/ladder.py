@@ -168,10 +168,12 @@ def warm_up(cfg: LadderConfig, team_modules: tuple = ()) -> None:
     """Compile (or load) the first pair's game loop here, with the code every pair shares
     (physics, sensing): on an empty numba cache the workers would otherwise all compile
     that same code at once."""
-    a, b = cfg.teams[:2]
-    short = cfg.match.with_(rules=cfg.match.rules.__class__(length_s=0.1))
+    from dataclasses import replace
+
     from antsoccer.match import sized_config
 
+    a, b = cfg.teams[:2]
+    short = cfg.match.with_(rules=replace(cfg.match.rules, length_s=0.1))
     play_pair_games(a, b, [(0, 0)], sized_config(short, a, b).to_dict(), team_modules)
 
 
