@@ -22,11 +22,11 @@ def test_registered_with_aliases():
     assert np.allclose(B.LearningTeam().probabilities, 0.2)
 
 
-@pytest.mark.parametrize("west, east", [("braitenberg", "null"), ("gotoball", "learner")])
+@pytest.mark.parametrize("west, east", [("braitenberg-fresh", "null"), ("gotoball", "learner")])
 def test_plays_through_the_registry_with_a_fresh_table(west, east):
     result = match.play_game(west, east, seed=4, record=True)
     rec = result.recording
-    side = slice(0, 5) if west == "braitenberg" else slice(5, 10)
+    side = slice(0, 5) if west.startswith("braitenberg") else slice(5, 10)
     moved = np.hypot(*(rec.robots[-1, side, :2] - rec.robots[0, side, :2]).T)
     assert (moved > 0.05).sum() >= 3
     actions = rec.aux[1:, side, 0]
