@@ -106,7 +106,7 @@ def head_to_head(games: list[dict], teams: list[str]) -> dict[str, dict[str, dic
 
 
 def head_to_head_lines(h: dict, order: list[str]) -> list[str]:
-    """The README's head-to-head table as text: row team vs column team."""
+    """The head-to-head table (docs/teams.md) as text: row team vs column team."""
     def cell(a, b):
         c = h.get(a, {}).get(b)
         if a == b or c is None:

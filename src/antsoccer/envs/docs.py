@@ -36,6 +36,11 @@ par = antsoccer.envs.soccer_parallel_env(opponent="brian")      # PettingZoo: 4 
 `gym.make("antsoccer.envs:antsoccer/Soccer5v5-v0")` works without the import (Gymnasium
 imports the module first).  Gymnasium 1.x loads no plugin entry points, so the ids are
 registered by `import antsoccer.envs`, not by an entry point.
+
+Every variant passes Gymnasium's `check_env` and PettingZoo's `parallel_api_test` and
+`parallel_seed_test`; driven by the learning team's table, the env plays the built-in
+team's games bit for bit.  A deep-RL baseline beside the tabular team (Stable-Baselines3
+PPO, extra `rl`): [baseline.md](baseline.md).
 """
 
 
