@@ -42,7 +42,10 @@ import antsoccer.teams
 
 SRC = Path(antsoccer.__file__).resolve().parent
 TEAMS = Path(antsoccer.teams.__file__).resolve().parent
-MODULES = sorted(f"antsoccer.teams.{p.stem}" for p in TEAMS.glob("*.py") if p.stem != "__init__")
+#: every module of antsoccer.teams, subpackages (teams/market/) included
+MODULES = sorted(
+    ".".join(("antsoccer", "teams", *p.relative_to(TEAMS).with_suffix("").parts))
+    .removesuffix(".__init__") for p in TEAMS.rglob("*.py") if p != TEAMS / "__init__.py")
 
 #: floor name -> modules (a name covers its submodules); lowest first
 FLOORS = (
@@ -266,9 +269,11 @@ def _imported_names(path: Path) -> set[str]:
 
 
 def test_no_teams_source_imports_match():
-    bad = {p.name: sorted(n for n in _imported_names(p)
-                          if n == "antsoccer.match" or n.startswith("antsoccer.match."))
-           for p in TEAMS.glob("*.py")}
+    bad = {p.relative_to(TEAMS).as_posix():
+           sorted(n for n in _imported_names(p)
+                  if n == "antsoccer.match" or n.startswith("antsoccer.match."))
+           for p in TEAMS.rglob("*.py")}
+    assert "market/kernel.py" in bad  # teams/market/ is looked at too
     assert not {k: v for k, v in bad.items() if v}
 
 
