@@ -72,7 +72,8 @@ class ReproduceConfig:
 
     @classmethod
     def quick(cls, seeds: int | None = None) -> ReproduceConfig:
-        return cls(seeds=seeds or 4, games_per_stage=150, eval_games=20, unseen_games=10)
+        # no unseen teams: each would compile a game loop of its own on a first run
+        return cls(seeds=seeds or 4, games_per_stage=150, eval_games=20)
 
     def stage_games(self, opponent: str) -> int:
         if opponent == "brian" and self.brian_games:
