@@ -196,7 +196,7 @@ def write_outputs(store: ResultsStore, out: Path, cfg: ReproduceConfig, wall: fl
     stats = [A.stage_stats(rows, s) for s in range(len(stages))]
     goals = C.goal_claims(rows, stages, frozen)
     if not cfg.resolves_goals:
-        goals = [C.unresolved_at_size(c, size_note(cfg)) for c in goals]
+        goals = [C.unresolved_at_size(c, SIZE_VERDICT) for c in goals]
     unseen = unseen_rows(store.games(UNSEEN), store.games(ATTACK))
     boxed = packaged_vs_brian(cfg) if frozen else []
     units_wall = {f"{c}/{s}": w for c, s, status, w in store.units() if c == PAPER}
@@ -246,11 +246,18 @@ def write_outputs(store: ResultsStore, out: Path, cfg: ReproduceConfig, wall: fl
     return summary
 
 
+SIZE_VERDICT = "not judged at this size"
+
+
 def size_note(cfg: ReproduceConfig) -> str:
-    """What a run too small for the learning goals says instead of a verdict."""
-    return (f"not at this size ({_seeds(cfg.seeds)}, {cfg.games_per_stage} games a stage, "
-            f"{cfg.eval_games} evaluation games; the goals are defined at {GOAL_SEEDS} seeds, "
-            f"{GOAL_GAMES} games and {GOAL_EVAL_GAMES}): `antsoccer reproduce` resolves it")
+    """Why a run too small for the learning goals shows them without verdicts."""
+    return (f"This run ({_seeds(cfg.seeds)}, {cfg.games_per_stage} games a stage, "
+            f"{cfg.eval_games} evaluation games) is smaller than the goals' definition "
+            f"({GOAL_SEEDS} seeds, {GOAL_GAMES} games a stage, {GOAL_EVAL_GAMES} evaluation "
+            "games): it measures them but does not judge them. `antsoccer reproduce` (8 "
+            "seeds, 300 games a stage and 1,500 against BrianTeam; about 5 minutes on 2 "
+            "cores once compiled) resolves them; the paper's claims below are judged at any "
+            "size, by their intervals.")
 
 
 def unseen_rows(rows: list[dict], attack: list[dict]):
@@ -336,6 +343,8 @@ def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, exec
                      f"seeds {EVAL_SEED_OFFSET} + i, i < {cfg.eval_games}, which no training "
                      "game uses; its games are the store's unit "
                      f"\"{FROZEN}\".\n")
+        if not cfg.resolves_goals:
+            L.append(size_note(cfg) + "\n")
         L.extend(C.claims_table(list(goals)))
         L.append("")
     if boxed:
