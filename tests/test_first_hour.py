@@ -416,7 +416,7 @@ def test_long_commands_print_progress_lines_when_piped(tmp_path):
               "empty", "--workers", "1", "--out", str(tmp_path / "run"), env=env)
     assert out.returncode == 0, out.stderr
     lines = out.stderr.strip().splitlines()
-    assert lines[0].startswith("reproduce: 1 seeds x 1 stages (empty) x 20 games")
+    assert lines[0].startswith("reproduce: 1 seeds x 1 stages (empty 20 games)")
     progress = [ln for ln in lines if ln.startswith("reproduce -> ") and "/20 (" in ln]
     assert progress, out.stderr
 

@@ -221,21 +221,21 @@ def summary_markdown(out: Path, seeds: list[int]) -> str:
             f"{np.mean([b['first_sr'] for b in brian]):+.2f} → "
             f"{fmt(bootstrap([b['last_sr'] for b in brian]))} (better on {better}/{n} seeds). "
             "Frozen: 50 evaluation games; the others 30 games each.", ""]
+    shown = [o for o in UNSEEN if o in m0["unseen"]]  # the classic four (all: the unseen block)
     lines = ["| fielded table | frozen vs BrianTeam after the stage (worst seed) | swing of the "
              "last 3 checkpoints, mean (worst seed) | "
-             + " | ".join(f"vs {o}" for o in m0["unseen"]) + " |",
-             "|---|---|---|" + "---|" * len(m0["unseen"])]
+             + " | ".join(f"vs {o}" for o in shown) + " |",
+             "|---|---|---|" + "---|" * len(shown)]
     if attack:
         lines.append("| everyone always attacks | " + f"{_sr(attack['brian']):+.2f} | | "
-                     + " | ".join(f"{_sr(attack[o]):+.2f}" for o in m0["unseen"]) + " |")
+                     + " | ".join(f"{_sr(attack[o]):+.2f}" for o in shown) + " |")
     for f in FIELDED:
         m = [unit_metrics(u, f.name) for u in units]
         lines.append(
             f"| `{f.name}`: {f.why} | {fmt(bootstrap([x['frozen'] for x in m]))} "
             f"({min(x['frozen'] for x in m):+.2f}) | "
             f"{np.mean([x['swing'] for x in m]):.2f} ({max(x['swing'] for x in m):.2f}) | "
-            + " | ".join(fmt(bootstrap([x["unseen"][o] for x in m])) for o in m0["unseen"])
-            + " |")
+            + " | ".join(fmt(bootstrap([x["unseen"][o] for x in m])) for o in shown) + " |")
     return "\n".join(head + lines)
 
 
