@@ -86,3 +86,19 @@ def test_both_learning_teams_play_mirror_games(name):
 
     r = play(name, name, seed=2)
     assert r.west == r.east == name
+
+
+def test_watch_shows_the_trained_team_and_the_fresh_one_learns():
+    """``antsoccer watch braitenberg brian``'s game: the packaged table, frozen; with
+    ``braitenberg-fresh`` the learner starts uniform and its table moves."""
+    from antsoccer.live import LiveGame
+
+    trained = LiveGame("braitenberg", "brian", seed=4)
+    np.testing.assert_array_equal(trained.q, packaged_table().acted)
+    fresh = LiveGame("braitenberg-fresh", "brian", seed=4)
+    assert not fresh.q.any()
+    for _ in range(600):  # 30 s of play
+        trained.step()
+        fresh.step()
+    np.testing.assert_array_equal(trained.q, packaged_table().acted)
+    assert fresh.q.any()
