@@ -20,24 +20,28 @@ LOGS = [
 ]
 
 
-def log_path(stem: str) -> Path:
-    path = TEAMBOTS / f"{stem}.log.gz"
+def log_path(stem: str, folder: Path = TEAMBOTS) -> Path:
+    path = folder / f"{stem}.log.gz"
     if not path.is_file():
-        pytest.skip(f"original TeamBots logs not found at {TEAMBOTS} (they live in ../shared "
+        pytest.skip(f"original TeamBots logs not found at {folder} (they live in ../shared "
                     "beside the repository, as in CI; a fresh clone does not have them)")
     return path
 
 
-@pytest.fixture(scope="session")
-def teambots_logs():
-    """Parsed logs, read once per session: {stem: TeamBotsLog}."""
+_LOGS: dict = {}
+
+
+def load_log(stem: str, folder: Path = TEAMBOTS):
+    """The parsed log ``folder/stem.log.gz``, read once per session (a skip if absent)."""
     from antsoccer.sim.teambots_log import read_log
 
-    cache = {}
+    path = log_path(stem, folder)
+    if path not in _LOGS:
+        _LOGS[path] = read_log(path)
+    return _LOGS[path]
 
-    def get(stem):
-        if stem not in cache:
-            cache[stem] = read_log(log_path(stem))
-        return cache[stem]
 
-    return get
+@pytest.fixture(scope="session")
+def teambots_logs():
+    """Parsed logs, read once per session: stem -> TeamBotsLog."""
+    return load_log

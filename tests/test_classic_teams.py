@@ -8,10 +8,10 @@ on hand-built states.
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import load_log
 
 from antsoccer.config import MatchConfig
 from antsoccer.sim.fdlibm import cos, sin
@@ -34,8 +34,6 @@ from antsoccer.teams import aik, basic, brian, schema_demo
 from antsoccer.teams.dispatch import AIK, BASIC, BRIAN, SCHEMA
 from antsoccer.teams.registry import get_team
 
-TEAMBOTS = Path(__file__).resolve().parents[2] / "shared" / "data" / "teambots"
-
 #: (log stem, seed, West, East, logged final score W-E)
 GAMES = [
     ("bs1", 1, "brian", "schema", (6, 7)),
@@ -48,20 +46,7 @@ GAMES = [
 GAME_IDS = [g[0] for g in GAMES]
 N_TICKS = 12001
 
-_logs: dict = {}
 _decisions: dict = {}
-
-
-def load_log(stem):
-    path = TEAMBOTS / f"{stem}.log.gz"
-    if not path.is_file():
-        pytest.skip(f"original TeamBots logs not found at {TEAMBOTS} (../shared beside the "
-                    "repository root, as laid out for CI)")
-    if stem not in _logs:
-        from antsoccer.sim.teambots_log import read_log
-
-        _logs[stem] = read_log(path)
-    return _logs[stem]
 
 
 def decisions(game):

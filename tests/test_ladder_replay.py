@@ -5,7 +5,7 @@ ending on the logged score with no divergent tick."""
 from __future__ import annotations
 
 import pytest
-from conftest import TEAMBOTS
+from conftest import TEAMBOTS, load_log
 
 from antsoccer.teams.registry import get_team
 
@@ -38,19 +38,8 @@ GAMES = [g for team, s1, sc1, s2, sc2 in TEAMS
                    (f"g_SchemaDemo_{team}", s2, "SchemaDemo", team, sc2))]
 IDS = [g[0] for g in GAMES]
 
-_logs: dict = {}
-
-
 def load(stem):
-    path = LADDER / f"{stem}.log.gz"
-    if not path.is_file():
-        pytest.skip(f"the original ladder games are not at {LADDER} (../shared beside the "
-                    "repository, as in CI; a fresh clone does not have them)")
-    if stem not in _logs:
-        from antsoccer.sim.teambots_log import read_log
-
-        _logs[stem] = read_log(path)
-    return _logs[stem]
+    return load_log(stem, LADDER)
 
 
 @pytest.mark.parametrize(("team", "s1", "sc1", "s2", "sc2"), TEAMS, ids=[t[0] for t in TEAMS])

@@ -244,17 +244,24 @@ def bootstrap(values, n: int = 10_000, seed: int = 0) -> tuple[float, float, flo
     return float(v.mean()), float(lo), float(hi)
 
 
-def unit_metrics(u: dict) -> dict:
-    g = np.asarray(u["games"], dtype=np.float64)
+def stage_metrics(games, stages) -> dict:
+    """{opponent: first/last-WINDOW figures} of a curriculum's games [(for, against)] played
+    through ``stages`` [(opponent, n)] in order."""
+    g = np.asarray(games, dtype=np.float64)
     sr = score_rate(g[:, 0], g[:, 1])
     out = {}
     start = 0
-    for opponent, n in STAGES:
+    for opponent, n in stages:
         own, opp, rate = g[start:start + n, 0], g[start:start + n, 1], sr[start:start + n]
         out[opponent] = {"first_sr": rate[:WINDOW].mean(), "last_sr": rate[-WINDOW:].mean(),
                          "last_for": own[-WINDOW:].mean(), "first_against": opp[:WINDOW].mean(),
                          "last_against": opp[-WINDOW:].mean()}
         start += n
+    return out
+
+
+def unit_metrics(u: dict) -> dict:
+    out = stage_metrics(u["games"], STAGES)
     e = np.asarray(u["eval_brian"], dtype=np.float64)
     out["eval_sr"] = float(score_rate(e[:, 0], e[:, 1]).mean())
     return out

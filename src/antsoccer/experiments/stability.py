@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from antsoccer import limits
-from antsoccer.experiments.ablation import MATCH, WINDOW, _Parser, bootstrap, fmt
+from antsoccer.experiments.ablation import MATCH, _Parser, bootstrap, fmt, stage_metrics
 from antsoccer.experiments.curriculum import game_seed
 from antsoccer.learning.score import score_rate
 from antsoccer.training import play_game
@@ -171,16 +171,8 @@ def _sr(games) -> float:
 
 def unit_metrics(u: dict, name: str) -> dict:
     """One unit's figures for the fielded table ``name``."""
-    g = np.asarray(u["games"], dtype=np.float64)
-    sr = score_rate(g[:, 0], g[:, 1])
-    sizes = (("empty", 300), ("null", 300), ("brian", u["brian_games"]), ("market", 300))
-    out, start = {}, 0
-    for opponent, n in sizes:
-        own, opp, rate = g[start:start + n, 0], g[start:start + n, 1], sr[start:start + n]
-        out[opponent] = {"first_sr": rate[:WINDOW].mean(), "last_sr": rate[-WINDOW:].mean(),
-                         "last_for": own[-WINDOW:].mean(), "first_against": opp[:WINDOW].mean(),
-                         "last_against": opp[-WINDOW:].mean()}
-        start += n
+    out = stage_metrics(u["games"], (("empty", 300), ("null", 300),
+                                     ("brian", u["brian_games"]), ("market", 300)))
     curve = [_sr(c) for c in u["checkpoints"][name]]
     out["curve"] = curve
     out["frozen"] = curve[-1]
