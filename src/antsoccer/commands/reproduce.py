@@ -139,8 +139,9 @@ def run(args) -> int:
               f"{fresh['mean_score_rate']:+.2f}")
     if summary["unseen"]:
         better = sum(u["tables"] >= u["always_attack"] for u in summary["unseen"])
-        print(f"  against {len(summary['unseen'])} teams never trained on: the tables score "
-              f"at least what everyone-always-attacks does against {better} (report.md)")
+        print(f"  against the {len(summary['unseen'])} teams it never trained on, the tables "
+              f"score at least what everyone-always-attacks scores against {better} of them "
+              "(report.md)")
     if cfg.resolves_goals:
         for g in summary["goals"]:
             print(f"  goal {g['claim']}: {g['holds']}")
