@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from antsoccer import limits
-from antsoccer.experiments.ablation import MATCH, WINDOW, _Parser, bootstrap, fmt
+from antsoccer.experiments.ablation import MATCH, _Parser, bootstrap, fmt, stage_metrics
 from antsoccer.experiments.curriculum import game_seed
 from antsoccer.learning.score import score_rate
 from antsoccer.training import play_game
@@ -171,16 +171,8 @@ def _sr(games) -> float:
 
 def unit_metrics(u: dict, name: str) -> dict:
     """One unit's figures for the fielded table ``name``."""
-    g = np.asarray(u["games"], dtype=np.float64)
-    sr = score_rate(g[:, 0], g[:, 1])
-    sizes = (("empty", 300), ("null", 300), ("brian", u["brian_games"]), ("market", 300))
-    out, start = {}, 0
-    for opponent, n in sizes:
-        own, opp, rate = g[start:start + n, 0], g[start:start + n, 1], sr[start:start + n]
-        out[opponent] = {"first_sr": rate[:WINDOW].mean(), "last_sr": rate[-WINDOW:].mean(),
-                         "last_for": own[-WINDOW:].mean(), "first_against": opp[:WINDOW].mean(),
-                         "last_against": opp[-WINDOW:].mean()}
-        start += n
+    out = stage_metrics(u["games"], (("empty", 300), ("null", 300),
+                                     ("brian", u["brian_games"]), ("market", 300)))
     curve = [_sr(c) for c in u["checkpoints"][name]]
     out["curve"] = curve
     out["frozen"] = curve[-1]
@@ -221,21 +213,21 @@ def summary_markdown(out: Path, seeds: list[int]) -> str:
             f"{np.mean([b['first_sr'] for b in brian]):+.2f} → "
             f"{fmt(bootstrap([b['last_sr'] for b in brian]))} (better on {better}/{n} seeds). "
             "Frozen: 50 evaluation games; the others 30 games each.", ""]
+    shown = [o for o in UNSEEN if o in m0["unseen"]]  # the classic four (all: the unseen block)
     lines = ["| fielded table | frozen vs BrianTeam after the stage (worst seed) | swing of the "
              "last 3 checkpoints, mean (worst seed) | "
-             + " | ".join(f"vs {o}" for o in m0["unseen"]) + " |",
-             "|---|---|---|" + "---|" * len(m0["unseen"])]
+             + " | ".join(f"vs {o}" for o in shown) + " |",
+             "|---|---|---|" + "---|" * len(shown)]
     if attack:
         lines.append("| everyone always attacks | " + f"{_sr(attack['brian']):+.2f} | | "
-                     + " | ".join(f"{_sr(attack[o]):+.2f}" for o in m0["unseen"]) + " |")
+                     + " | ".join(f"{_sr(attack[o]):+.2f}" for o in shown) + " |")
     for f in FIELDED:
         m = [unit_metrics(u, f.name) for u in units]
         lines.append(
             f"| `{f.name}`: {f.why} | {fmt(bootstrap([x['frozen'] for x in m]))} "
             f"({min(x['frozen'] for x in m):+.2f}) | "
             f"{np.mean([x['swing'] for x in m]):.2f} ({max(x['swing'] for x in m):.2f}) | "
-            + " | ".join(fmt(bootstrap([x["unseen"][o] for x in m])) for o in m0["unseen"])
-            + " |")
+            + " | ".join(fmt(bootstrap([x["unseen"][o] for x in m])) for o in shown) + " |")
     return "\n".join(head + lines)
 
 
