@@ -129,10 +129,10 @@ def measure_ladder(min_seconds: float = 1.0, against: str = "brian", length_s: f
     """Every registered TeamBots ladder team (as West) against `against` in TeamBots'
     standard 600-s games: simulated seconds per second of this thread's CPU time (on a
     shared machine, what one quiet core would do)."""
-    from antsoccer.experiments.ladder import ladder_teams
+    from antsoccer.teams.registry import ladder_team_names
 
     rows = []
-    for team in ladder_teams():
+    for team in ladder_team_names():
         if progress:
             progress(f"ladder {team} vs {against}")
         row = measure_case(team, against, min_seconds, length_s, clock=time.thread_time)

@@ -18,6 +18,7 @@ from antsoccer.commands.common import (
     workers_argument,
 )
 from antsoccer.errors import ConfigError
+from antsoccer.experiments.ladder import head_to_head
 from antsoccer.fileio import check_output_file
 from antsoccer.learning.score import score_rate
 from antsoccer.match import sized_config
@@ -83,26 +84,6 @@ def team_table(games: list[dict], teams: list[str]) -> list[dict]:
                     "draws": d, "losses": lo,
                     "mean_score_rate": sum(rates) / n if n else 0.0})
     return sorted(out, key=lambda r: (-(r["wins"] - r["losses"]), -r["mean_score_rate"]))
-
-
-def head_to_head(games: list[dict], teams: list[str]) -> dict[str, dict[str, dict]]:
-    """h[a][b]: team a against team b over their games on both sides: games, mean goal
-    difference per game (a's goals minus b's), and a's wins, draws, losses."""
-    h: dict[str, dict[str, dict]] = {a: {} for a in teams}
-    for g in games:
-        if g["west"] == g["east"]:
-            continue
-        for a, b, own, opp in ((g["west"], g["east"], g["west_goals"], g["east_goals"]),
-                               (g["east"], g["west"], g["east_goals"], g["west_goals"])):
-            c = h.setdefault(a, {}).setdefault(b, {"games": 0, "goal_diff": 0, "wins": 0,
-                                                   "draws": 0, "losses": 0})
-            c["games"] += 1
-            c["goal_diff"] += own - opp
-            c["wins" if own > opp else "draws" if own == opp else "losses"] += 1
-    for row in h.values():
-        for c in row.values():
-            c["mean_goal_diff"] = c.pop("goal_diff") / c["games"]
-    return h
 
 
 def head_to_head_lines(h: dict, order: list[str]) -> list[str]:

@@ -68,9 +68,31 @@ def default_teams() -> list[str]:
 
 def ladder_teams() -> list[str]:
     """The registered TeamBots ladder teams (spec/ladder), by name."""
-    from antsoccer.teams import registry
+    from antsoccer.teams.registry import ladder_team_names
 
-    return sorted(s.name for s in registry._REGISTRY.values() if s.team_id in LADDER_IDS)
+    return ladder_team_names()
+
+
+def head_to_head(games: list[dict], teams: list[str]) -> dict[str, dict[str, dict]]:
+    """h[a][b]: team a against team b over their games on both sides: games, mean goal
+    difference per game (a's goals minus b's), and a's wins, draws, losses."""
+    h: dict[str, dict[str, dict]] = {a: {} for a in teams}
+    for g in games:
+        if g["west"] == g["east"]:
+            continue
+        for a, b, own, opp in ((g["west"], g["east"], g["west_goals"], g["east_goals"]),
+                               (g["east"], g["west"], g["east_goals"], g["west_goals"])):
+            c = h.setdefault(a, {}).setdefault(b, {"games": 0, "goal_diff": 0, "wins": 0,
+                                                   "draws": 0, "losses": 0})
+            c["games"] += 1
+            c["goal_diff"] += own - opp
+            c["wins" if own > opp else "draws" if own == opp else "losses"] += 1
+    for row in h.values():
+        for c in row.values():
+            c["mean_goal_diff"] = c.pop("goal_diff") / c["games"]
+    return h
+
+
 
 
 def origin(name: str) -> str:
@@ -399,7 +421,6 @@ def draw(ratings: list[Rating], games: list[dict], path: Path, title: str) -> No
 
 def summary(cfg: LadderConfig, ratings: list[Rating], games: list[dict]) -> dict:
     """The ladder as plain data (ladder.json and --json)."""
-    from antsoccer.commands.tournament import head_to_head
 
     return {"teams": list(cfg.teams), "games_per_pair": cfg.games,
             "length_s": cfg.match.rules.length_s, "seed": cfg.seed, "games": len(games),

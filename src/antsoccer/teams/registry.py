@@ -91,6 +91,12 @@ def get_team(name: str) -> TeamSpec:
     return _REGISTRY[_ALIASES[key]]
 
 
+def ladder_team_names() -> list[str]:
+    """The fifteen TeamBots ladder teams (spec/ladder) that are registered, by name."""
+    return sorted(s.name for s in _REGISTRY.values()
+                  if dispatch.BRISPEC <= s.team_id <= dispatch.SIBHETEROG)
+
+
 def team_names() -> list[str]:
     return sorted(_REGISTRY)
 
