@@ -25,7 +25,7 @@ CASES = (
     ("brian", "schema"),
     ("aik", "schema"),
     ("market", "schema"),
-    ("braitenberg", "brian"),
+    ("braitenberg-fresh", "brian"),  # the learner learning (braitenberg plays frozen)
 )
 #: The original Java simulator's speed on this machine (simulated s per wall s), as
 #: measured by the issue's authors; printed for comparison only.
