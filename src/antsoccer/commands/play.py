@@ -83,14 +83,16 @@ def run(args) -> int:
             check_output_file(record_path(args.record, i, args.games), "--record",
                               make_folder=True)
     table = learner_table(args.table, west, east)
+    # one frozen team per side that plays the table (its memory is reset every game)
+    frozen = {s: frozen_team(table) for s, spec in enumerate((west, east))
+              if table is not None and spec.team_id == BRAITENBERG}
     games = []
     with progress(not args.json and args.games > 1) as bar:
         task = bar.add_task(f"{west.name} vs {east.name}", total=args.games)
         for i in range(args.games):
             seed = args.seed + i
-            memories = tuple(None if table is None or spec.team_id != BRAITENBERG
-                             else frozen_team(table).memory(cfg, s, seed)
-                             for s, spec in enumerate((west, east)))
+            memories = tuple(frozen[s].memory(cfg, s, seed) if s in frozen else None
+                             for s in (0, 1))
             result = Game(west.name, east.name, seed, cfg, memories=memories).run(
                 record=bool(args.record))
             if args.record:

@@ -112,6 +112,14 @@ def by_unit_stage(rows: list[dict]) -> dict[tuple[int, int], list[dict]]:
     return out
 
 
+def score_rates_by_seed(rows: list[dict]) -> dict[int, list[float]]:
+    """{seed: the score-rates of its rows, in row order}."""
+    out: dict[int, list[float]] = {}
+    for r in rows:
+        out.setdefault(r["seed"], []).append(r["score_rate"])
+    return out
+
+
 def column(rows: list[dict], key: str) -> np.ndarray:
     return np.array([r[key] for r in rows], dtype=np.float64)
 

@@ -120,9 +120,7 @@ def goal_claims(rows: list[dict], stages, frozen_rows: list[dict], head: int = 3
         out.append(Claim("c", "frozen table v BrianTeam", "frozen greedy evaluation", "",
                          "not measured (no BrianTeam stage)"))
     else:
-        by_seed: dict[int, list[float]] = {}
-        for r in frozen_rows:
-            by_seed.setdefault(r["seed"], []).append(r["score_rate"])
+        by_seed = A.score_rates_by_seed(frozen_rows)
         n_games = min(len(v) for v in by_seed.values())
         means = A.Interval.of([np.mean(v) for v in by_seed.values()])
         per = {seed: A.Interval.of(v) for seed, v in by_seed.items()}

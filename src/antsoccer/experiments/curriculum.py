@@ -118,10 +118,12 @@ class Checkpoint:
     policy: np.ndarray | None = None  #: float64[n_states, 5]; None: the robots act on q
 
     def table(self, config):
-        """This checkpoint as an :class:`~antsoccer.learning.table.ExperienceTable`."""
+        """This checkpoint as an :class:`~antsoccer.learning.table.ExperienceTable` (a
+        stage's table carries no counts: its entries start unvisited)."""
         from antsoccer.learning.table import ExperienceTable
 
-        return ExperienceTable(config, self.q, self.games_played, self.visits, self.policy)
+        visits = np.zeros_like(self.q) if self.visits is None else self.visits
+        return ExperienceTable(config, self.q, self.games_played, visits, self.policy)
 
 
 @dataclass
@@ -170,8 +172,6 @@ def play_chunk(combo: str, seed: int, spec_dict: dict, ckpt: Checkpoint | None,
     start = 0
     if ckpt is not None:
         team.set_table(ckpt.table(team.config))
-        if ckpt.visits is None:  # a stage's table: the counts are not carried
-            team.visits[:] = 0.0
         start = ckpt.index
     elif spec.start_from:
         raise ConfigError(f"unit {combo}/{seed} starts from {spec.start_from}: give its table")

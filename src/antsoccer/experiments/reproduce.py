@@ -265,10 +265,7 @@ def unseen_rows(rows: list[dict], attack: list[dict]):
     mean, everyone-always-attacks' mean on the same games)] in stage order."""
     out = []
     for opp in dict.fromkeys(r["opponent"] for r in rows):
-        by_seed: dict[int, list[float]] = {}
-        for r in rows:
-            if r["opponent"] == opp:
-                by_seed.setdefault(r["seed"], []).append(r["score_rate"])
+        by_seed = A.score_rates_by_seed([r for r in rows if r["opponent"] == opp])
         means = [float(np.mean(v)) for v in by_seed.values()]
         att = [r["score_rate"] for r in attack if r["opponent"] == opp]
         out.append((opp, A.Interval.of(means), min(means),
@@ -348,10 +345,7 @@ def report_text(cfg, stages, stats, rows, fresh, formations, wall, workers, exec
         L.extend(C.claims_table(list(goals)))
         L.append("")
     if boxed:
-        fresh_means = {}
-        for r in frozen:
-            fresh_means.setdefault(r["seed"], []).append(r["score_rate"])
-        fr = A.Interval.of([np.mean(v) for v in fresh_means.values()])
+        fr = A.Interval.of([np.mean(v) for v in A.score_rates_by_seed(frozen).values()])
         box = A.Interval.of(boxed)
         L.append("## The trained team in the box\n")
         L.append(f"`braitenberg` plays the packaged table (trained once by the default "

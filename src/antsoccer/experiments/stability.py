@@ -85,10 +85,9 @@ def _games(team, opponent: str, seeds) -> list:
 
 
 def _frozen(cfg, acted: np.ndarray):
-    from antsoccer.teams.braitenberg import LearningTeam
+    from antsoccer.teams.braitenberg import LearningTeam, frozen_config
 
-    plain = cfg.with_(exploration_k=0.0, policy_average_games=0.0)
-    return LearningTeam(plain, acted, freeze=True)
+    return LearningTeam(frozen_config(cfg), acted, freeze=True)
 
 
 def _unseen(final: bool) -> tuple[str, ...]:
