@@ -39,11 +39,11 @@ from antsoccer.sim.state import (
     RX,
     RY,
 )
+from antsoccer.teams.dispatch import BRAITENBERG
 from antsoccer.teams.info import game_team_info
 from antsoccer.teams.registry import get_team
 
 LEARNER = "braitenberg"
-LEARNERS = (LEARNER, "braitenberg-fresh")  #: the names that play a LearningTeam
 
 
 def _learner(table, name: str):
@@ -73,7 +73,8 @@ class LiveGame:
                  table=None, learner: tuple | None = None):
         specs = [get_team(west), get_team(east)]
         names = [s.name for s in specs]
-        learner_sides = [s for s in (0, 1) if names[s] in LEARNERS]
+        # the sides that play the learning kernel (braitenberg, braitenberg-fresh)
+        learner_sides = [s for s in (0, 1) if specs[s].team_id == BRAITENBERG]
         if table is not None and not learner_sides:
             raise ConfigError(f"--table is for the learning team ({LEARNER}); neither "
                               f"{names[0]} nor {names[1]} takes a table")
