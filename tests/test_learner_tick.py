@@ -114,3 +114,17 @@ def test_act_all_commands_every_robot_as_act_does(n, data):
                 LT.act(w.st, w.ph, 0, n, i, lp, mates, opps, tf, ti, r, aux)
         out.append((w.st.commands.tobytes(), r.tobytes(), aux.tobytes()))
     assert out[0] == out[1]
+
+
+def test_shared_choice_takes_the_action_a_teammate_started_in_the_same_state():
+    lp = LT.learner_params(LearnerConfig(shared_choice=True))  # interval: 1000 ms
+    ri = np.zeros((3, LT.RI), np.int64)
+    ri[:, LT.RI_ACTION] = (1, 3, -1)
+    ri[:, LT.RI_STATE] = (7, 9, -1)
+    ri[:, LT.RI_LAST] = (500, 900, 0)
+    assert LT.shared_action(lp, ri, 2, 3, 9, 1000) == 3
+    assert LT.shared_action(lp, ri, 2, 3, 7, 1400) == 1  # started 900 ms ago
+    assert LT.shared_action(lp, ri, 2, 3, 7, 1500) == -1  # a whole interval ago: draw anew
+    assert LT.shared_action(lp, ri, 1, 3, 9, 1000) == -1  # not its own action
+    assert LT.shared_action(lp, ri, 2, 3, 4, 1000) == -1  # nobody in state 4
+    assert LT.shared_action(LT.learner_params(LearnerConfig()), ri, 2, 3, 9, 1000) == -1

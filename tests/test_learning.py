@@ -73,6 +73,39 @@ def test_encode_decode_and_names():
     assert len(names) == 81 and names[38] == "cell4(r1,c1)/me/ours"
 
 
+def test_field_rank_orders_the_field_players_by_distance_to_the_ball():
+    team = np.zeros((5, 4))
+    team[:, 2] = [0.5, 0.1, 0.5, 0.9, 0.0]  # squared distances; row 4 the goalie (not ranked)
+    assert [S.field_rank(team, 4, i, True) for i in range(4)] == [1, 0, 2, 3]  # tie: row order
+    assert S.field_rank(team, 4, 3, False) == 0  # robots see nobody on the first tick
+
+
+def test_state_ranks_extend_the_paper_index_and_names():
+    for s in range(81):
+        assert S.with_rank(s, 3, 1) == s  # R = 1: the paper's index
+        assert [S.with_rank(s, k, 3) for k in range(4)] == [3 * s, 3 * s + 1, 3 * s + 2,
+                                                             3 * s + 2]  # ranks >= R-1 merge
+    names = S.state_names(3, 3, 4)
+    assert len(names) == 324 == LearnerConfig(state_ranks=4).n_states
+    assert names[38 * 4 + 3] == "cell4(r1,c1)/me/ours/rank3"
+    with pytest.raises(ConfigError, match="state_ranks must be 1"):
+        LearnerConfig(state_ranks=5)
+
+
+def test_a_ranked_team_learns_in_ranked_states_and_its_table_is_its_own(tmp_path):
+    team = LearningTeam(LearnerConfig(state_ranks=4))
+    for seed in range(3):
+        play_game(team, "brian", seed=seed)
+    visits = team.visits.sum(axis=1).reshape(81, 4)  # [paper state, rank]
+    closest = (np.arange(81) // 3) % 3
+    assert visits[closest == S.ME, 1:].sum() == 0  # nearest to the ball: rank 0
+    assert visits[closest == S.TEAMMATE, 1:].sum() > 0
+    assert visits[closest == S.OPPONENT].sum(axis=0).min() > 0  # every rank meets one
+    path = team.save(tmp_path / "ranked.json")
+    with pytest.raises(FileFormatError, match="state_ranks 4, the config 1"):
+        ExperienceTable.load(path, expect=LearnerConfig())
+
+
 def test_state_of_counts_the_robot_itself_only_in_the_cell():
     team = np.array([[0.1, 0.1], [0.3, -0.1], [-1.2, 0.0]])
     opps = np.array([[0.2, 0.0], [1.0, 0.5]])

@@ -31,10 +31,12 @@ def mapping_rows(table: ExperienceTable) -> list[dict]:
     p = table.probabilities
     rows = []
     for s in range(cfg.n_states):
-        cell, cl, dom = s // 9, (s // 3) % 3, s % 3
+        base, rank = divmod(s, cfg.state_ranks)
+        cell, cl, dom = base // 9, (base // 3) % 3, base % 3
         rows.append({"state": s, "ballCell": cell, "row": cell // cfg.grid_cols,
                      "col": cell % cfg.grid_cols, "closest": CLOSEST_NAMES[cl],
                      "dominance": DOMINANCE_NAMES[dom],
+                     **({"rank": rank} if cfg.state_ranks > 1 else {}),
                      "probabilities": dict(zip(ACTIONS, (float(x) for x in p[s]))),
                      "visited": bool(np.any(table.q[s] != 0.0))})
     return rows
@@ -49,17 +51,21 @@ def draw(table: ExperienceTable, out: str) -> None:
     cfg = table.config
     R, C = cfg.grid_rows, cfg.grid_cols
     p = table.probabilities
-    fig, axes = plt.subplots(R, C, figsize=(3.3 * C + 1.2, 2.9 * R + 0.9), squeeze=False)
+    tall = 1 + (cfg.state_ranks - 1) * 0.8
+    fig, axes = plt.subplots(R, C, figsize=(3.3 * C + 1.2, 2.9 * R * tall + 0.9), squeeze=False)
     vmax = max(0.4, float(p.max()))
-    labels = [f"{CLOSEST_NAMES[c]} / {DOMINANCE_NAMES[d]}" for c in range(3) for d in range(3)]
+    ranks = cfg.state_ranks
+    per_cell = 9 * ranks
+    labels = [f"{CLOSEST_NAMES[c]} / {DOMINANCE_NAMES[d]}" + (f" / r{k}" if ranks > 1 else "")
+              for c in range(3) for d in range(3) for k in range(ranks)]
     im = None
     for r in range(R):
         for c in range(C):
             ax = axes[R - 1 - r][c]  # row 0 (y < 0) at the bottom, like the field
             cell = r * C + c
-            block = p[cell * 9:(cell + 1) * 9]
+            block = p[cell * per_cell:(cell + 1) * per_cell]
             im = ax.imshow(block, vmin=0.0, vmax=vmax, cmap="viridis", aspect="auto")
-            for i in range(9):
+            for i in range(per_cell):
                 best = int(np.argmax(block[i]))
                 for a in range(5):
                     ax.text(a, i, f"{block[i, a]:.2f}", ha="center", va="center", fontsize=6,
@@ -68,8 +74,8 @@ def draw(table: ExperienceTable, out: str) -> None:
             ax.set_title(f"ballCell {cell} (row {r}, col {c})", fontsize=8)
             ax.set_xticks(range(5))
             ax.set_xticklabels(SHORT if r == 0 else [""] * 5, fontsize=7, rotation=30)
-            ax.set_yticks(range(9))
-            ax.set_yticklabels(labels if c == 0 else [""] * 9, fontsize=6)
+            ax.set_yticks(range(per_cell))
+            ax.set_yticklabels(labels if c == 0 else [""] * per_cell, fontsize=6)
     fig.suptitle(f"experience table: P(action | ballCell, closest, dominance), GD {cfg.gd}, "
                  f"{table.games_played} games  (own goal on the left, attacking right)",
                  fontsize=10)
@@ -93,14 +99,16 @@ def run(args) -> int:
         cfg = table.config
         print(f"{args.file}: GD {cfg.gd}, {cfg.n_states} states x 5 actions, "
               f"{table.games_played} games played")
-        print(f"{'ballCell':>8} {'(r,c)':>6} {'closest':>9} {'dominance':>9}  "
+        rank_head = f" {'rank':>4}" if cfg.state_ranks > 1 else ""
+        print(f"{'ballCell':>8} {'(r,c)':>6} {'closest':>9} {'dominance':>9}{rank_head}  "
               + " ".join(f"{a:>8}" for a in SHORT) + "   best")
         for row in rows:
             probs = list(row["probabilities"].values())
             best = int(np.argmax(probs))
             mark = SHORT[best] if row["visited"] else "-"
             print(f"{row['ballCell']:>8} {'(' + str(row['row']) + ',' + str(row['col']) + ')':>6} "
-                  f"{row['closest']:>9} {row['dominance']:>9}  "
+                  f"{row['closest']:>9} {row['dominance']:>9}"
+                  + (f" {row['rank']:>4}" if "rank" in row else "") + "  "
                   + " ".join(f"{x:8.3f}" for x in probs) + f"   {mark}")
     if args.png:
         draw(table, args.png)

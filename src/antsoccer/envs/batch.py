@@ -18,7 +18,6 @@ from antsoccer.config import MatchConfig, RulesConfig
 from antsoccer.envs import kernels as K
 from antsoccer.errors import ConfigError
 from antsoccer.learning.config import LearnerConfig
-from antsoccer.learning.state import n_states as _n_states
 from antsoccer.sim.state import (
     BX,
     BY,
@@ -157,8 +156,7 @@ class EnvConfig:
 
     @property
     def n_states(self) -> int:
-        lc = self.learner_config
-        return _n_states(lc.grid_rows, lc.grid_cols)
+        return self.learner_config.n_states
 
     @property
     def vector_size(self) -> int:

@@ -41,6 +41,12 @@ def _vector_bounds(c: EnvConfig) -> tuple[np.ndarray, np.ndarray]:
     return lo, hi
 
 
+def _factors(lc) -> np.ndarray:
+    """The factored state's sizes: (ballCell, closest, dominance[, rank])."""
+    sizes = [lc.grid_rows * lc.grid_cols, 3, 3]
+    return np.array(sizes + ([lc.state_ranks] if lc.state_ranks > 1 else []), np.int64)
+
+
 def agent_observation_space(c: EnvConfig):
     """One agent's observation space."""
     spaces = _deps.gymnasium().spaces
@@ -50,7 +56,7 @@ def agent_observation_space(c: EnvConfig):
         return spaces.Box(lo, hi, dtype=np.float32)
     if c.state_encoding == "discrete":
         return spaces.Discrete(c.n_states)
-    return spaces.MultiDiscrete(np.array([lc.grid_rows * lc.grid_cols, 3, 3], np.int64))
+    return spaces.MultiDiscrete(_factors(lc))
 
 
 def agent_action_space(c: EnvConfig):
@@ -72,8 +78,7 @@ def team_observation_space(c: EnvConfig):
         return spaces.Box(np.tile(lo, (nf, 1)), np.tile(hi, (nf, 1)), dtype=np.float32)
     if c.state_encoding == "discrete":
         return spaces.MultiDiscrete(np.full(nf, c.n_states, np.int64))
-    return spaces.MultiDiscrete(np.tile(np.array([lc.grid_rows * lc.grid_cols, 3, 3],
-                                                 np.int64), (nf, 1)))
+    return spaces.MultiDiscrete(np.tile(_factors(lc), (nf, 1)))
 
 
 def team_action_space(c: EnvConfig):
@@ -91,17 +96,22 @@ def team_action_space(c: EnvConfig):
 
 
 def observations(b: GameBatch) -> np.ndarray:
-    """Every game's observations, [G, NF] (discrete), [G, NF, 3] or [G, NF, D] (copies)."""
+    """Every game's observations, [G, NF] (discrete), [G, NF, 3] (factored; 4 with state
+    ranks) or [G, NF, D] (vector); copies."""
     c = b.config
     if c.observation == "vector":
         return b.S.obs_vec.copy()
     s = b.S.obs_state
     if c.state_encoding == "discrete":
         return s.copy()
-    out = np.empty(s.shape + (3,), np.int64)
-    out[..., 0] = s // 9
-    out[..., 1] = (s // 3) % 3
-    out[..., 2] = s % 3
+    ranks = c.learner_config.state_ranks
+    base, rank = np.divmod(s, ranks)
+    out = np.empty(s.shape + (3 if ranks == 1 else 4,), np.int64)
+    out[..., 0] = base // 9
+    out[..., 1] = (base // 3) % 3
+    out[..., 2] = base % 3
+    if ranks > 1:
+        out[..., 3] = rank
     return out
 
 
@@ -197,6 +207,7 @@ class Renderer:
             names.reverse()
         lc = b.config.learner_config
         info = {"kind": "braitenberg", "grid": [lc.grid_rows, lc.grid_cols],
+                "ranks": lc.state_ranks,
                 "actions": list(ACTION_NAMES) + ["goalie"]}
         infos = [None, None]
         infos[b.side] = info

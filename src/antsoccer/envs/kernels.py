@@ -193,7 +193,7 @@ def sense(st, ph, ep, prm, team, opp, gf, gi, ri, rf, obs_state, final):
     for i in range(nf):
         s_now = -1
         if ep.learner_rule:
-            s_now = LT.robot_state(st, ph, i, n, team, opp, gf, gi, ep.rows, ep.cols)
+            s_now = LT.robot_state(st, ph, prm, i, n, team, opp, gf, gi, ep.rows, ep.cols)
             obs_state[i] = s_now
         # (without the learner rule the state is needed only when someone decides: below)
         need = LT.decision_due(prm, ri, i, s_now, tick, js) or final
@@ -209,7 +209,7 @@ def sense(st, ph, ep, prm, team, opp, gf, gi, ri, rf, obs_state, final):
             ri[i, RI_NEED] = 0
     if any_need and not ep.learner_rule:
         for i in range(nf):
-            s_now = LT.robot_state(st, ph, i, n, team, opp, gf, gi, ep.rows, ep.cols)
+            s_now = LT.robot_state(st, ph, prm, i, n, team, opp, gf, gi, ep.rows, ep.cols)
             obs_state[i] = s_now
             ri[i, RI_STATE] = s_now
     return any_need

@@ -90,13 +90,14 @@ class TabularAgent:
                             QL.watkins_terminal(self.q, traces[i], s_prev[i], a_prev[i],
                                                 js * c.delayed_reward, c.alpha,
                                                 c.replacing_traces, N_ACT, self.visits,
-                                                c.step_size == "counted", c.action_gap)
+                                                c.step_size == "counted")
                         traces[i] = 0.0
                     count[i] = 0
                     head[i] = 0
                     pending[i] = False
             t_ms = int(round(info["tick"] * dt_ms))
-            eps = QL.epsilon_at(c.exploration_k, t_ms / 1000.0, c.exploration_tau_s)
+            eps = QL.epsilon_at(c.exploration_k, t_ms / 1000.0, c.exploration_tau_s,
+                                c.exploration_floor)
             for i, a in enumerate(agents):
                 if not infos[a]["deciding"]:
                     continue
@@ -107,7 +108,8 @@ class TabularAgent:
                         QL.watkins_update(self.q, traces[i], s_prev[i], a_prev[i],
                                           rewards[a], s, a2, c.alpha, c.gamma, c.lam,
                                           c.replacing_traces, N_ACT, self.visits,
-                                          c.step_size == "counted", c.action_gap)
+                                          c.step_size == "counted", c.action_gap,
+                                          c.negative_step)
                     head[i], count[i] = history_push(hist[i], hs, head[i], count[i],
                                                      s * N_ACT + a2)
                 pending[i] = True

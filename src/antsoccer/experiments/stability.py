@@ -32,6 +32,7 @@ import numpy as np
 
 from antsoccer import limits
 from antsoccer.experiments.ablation import MATCH, _Parser, bootstrap, fmt, stage_metrics
+from antsoccer.errors import ConfigError
 from antsoccer.experiments.curriculum import game_seed
 from antsoccer.learning.score import score_rate
 from antsoccer.training import play_game
@@ -47,6 +48,23 @@ FINAL_FIRST_SEED = 1000
 UNSEEN = ("gotoball", "basic", "schema", "aik")
 EVERY = 100  #: games between checkpoints of the BrianTeam stage
 DEFAULT_FIELDED = "avg300"  #: the package's default (policy_average_games = 300)
+
+#: ``--variant NAME``: learner changes tried on top of the package's defaults, each trained
+#: and evaluated as the defaults are (the fielded tables ``floor`` and ``avg300`` only);
+#: ``--variant K=0.5,lambda=0.9`` tries any ``--param`` values the same way
+VARIANTS = {
+    "rank4": ({"state_ranks": 4}, "the state also holds the robot's rank by distance to the "
+              "ball among the four field players"),
+    "rank3": ({"state_ranks": 3}, "the state also holds the robot's rank by distance to the "
+              "ball: nearest, second or farther among the field players"),
+    "rank2": ({"state_ranks": 2}, "the state also holds whether the robot is the nearest "
+              "field player to the ball"),
+    "shared": ({"shared_choice": True}, "a robot deciding in the state in which a teammate "
+               "started its action less than 1 s ago takes that action"),
+    "own_progress": ({"immediate_reward_mode": "own_progress"}, "the ball's progress "
+                     "rewards only the robots that touched the ball during the action"),
+}
+VARIANT_FIELDED = ("floor", "avg300")
 
 
 @dataclass(frozen=True)
@@ -74,6 +92,18 @@ def _config(changes: dict):
     from antsoccer.learning.config import LearnerConfig
 
     return LearnerConfig().with_(**changes)
+
+
+def variant_config(variant: str | None):
+    """The learner a unit trains: the defaults, a :data:`VARIANTS` entry or ``NAME=VALUE``
+    changes separated by commas (ConfigError when they are not valid)."""
+    from antsoccer.learning.config import LearnerConfig
+
+    if not variant:
+        return LearnerConfig()
+    if variant in VARIANTS:
+        return _config(VARIANTS[variant][0])
+    return LearnerConfig().with_params(variant.split(","))
 
 
 def _games(team, opponent: str, seeds) -> list:
@@ -110,19 +140,21 @@ def always_attack(unseen_seeds, eval_seeds, final: bool) -> dict:
     return out
 
 
-def run_unit(seed: int, final: bool, brian_games: int) -> dict:
-    """Train one seed through the curriculum (the package's default learner), evaluating
-    every :data:`FIELDED` table at each checkpoint; plain data."""
+def run_unit(seed: int, final: bool, brian_games: int, variant: str | None = None) -> dict:
+    """Train one seed through the curriculum (the package's default learner, or with the
+    changes of a :data:`VARIANTS` entry), evaluating every :data:`FIELDED` table (a
+    variant: :data:`VARIANT_FIELDED`) at each checkpoint; plain data."""
     from antsoccer.teams.braitenberg import LearningTeam
 
     eval_seeds, unseen_seeds = (FINAL_EVAL, FINAL_UNSEEN) if final else (STUDY_EVAL,
                                                                           STUDY_UNSEEN)
-    cfg = _config({})
+    cfg = variant_config(variant)
+    shown = [f for f in FIELDED if not variant or f.name in VARIANT_FIELDED]
     team = LearningTeam(cfg.with_(policy_average_games=0.0))
     t0 = time.perf_counter()
-    averages = {h: team.table.copy() for h in {f.average for f in FIELDED if f.average}}
-    kept = {f.name: (None, -np.inf) for f in FIELDED if f.select}
-    curves = {f.name: [] for f in FIELDED}
+    averages = {h: team.table.copy() for h in {f.average for f in shown if f.average}}
+    kept = {f.name: (None, -np.inf) for f in shown if f.select}
+    curves = {f.name: [] for f in shown}
     games, index, unseen = [], 0, {}
 
     def fielded(f: Fielded) -> np.ndarray:
@@ -130,7 +162,7 @@ def run_unit(seed: int, final: bool, brian_games: int) -> dict:
 
     def checkpoint() -> dict:
         tables = {}
-        for f in FIELDED:
+        for f in shown:
             acted = fielded(f).copy()
             if f.select:
                 score = _sr(_games(_frozen(cfg, acted), "brian", VALIDATION))
@@ -155,7 +187,8 @@ def run_unit(seed: int, final: bool, brian_games: int) -> dict:
             unseen = {name: {o: _games(_frozen(cfg, table), o, unseen_seeds)
                              for o in _unseen(final)} for name, table in after.items()}
             tables = {name: table.tolist() for name, table in after.items()}
-    return {"seed": seed, "final": final, "brian_games": brian_games, "games": games,
+    return {"seed": seed, "final": final, "brian_games": brian_games, "variant": variant,
+            "config": cfg.to_dict(), "games": games,
             "checkpoints": curves, "unseen": unseen, "tables": tables,
             "wall_s": time.perf_counter() - t0}
 
@@ -220,7 +253,7 @@ def summary_markdown(out: Path, seeds: list[int]) -> str:
     if attack:
         lines.append("| everyone always attacks | " + f"{_sr(attack['brian']):+.2f} | | "
                      + " | ".join(f"{_sr(attack[o]):+.2f}" for o in shown) + " |")
-    for f in FIELDED:
+    for f in (f for f in FIELDED if f.name in units[0]["checkpoints"]):
         m = [unit_metrics(u, f.name) for u in units]
         lines.append(
             f"| `{f.name}`: {f.why} | {fmt(bootstrap([x['frozen'] for x in m]))} "
@@ -260,7 +293,7 @@ def draw(out: Path, seeds: list[int], path: Path, names=("floor", "avg100", "avg
     import matplotlib.pyplot as plt
 
     units = load_units(out, seeds)
-    shown = [f for f in FIELDED if f.name in names]
+    shown = [f for f in FIELDED if f.name in names and f.name in units[0]["checkpoints"]]
     fig, axes = plt.subplots(1, len(shown), figsize=(4.2 * len(shown), 3.6), sharey=True,
                              squeeze=False)
     for ax, f in zip(axes[0], shown):
@@ -281,8 +314,8 @@ def draw(out: Path, seeds: list[int], path: Path, names=("floor", "avg100", "avg
 
 
 def _job(args):
-    seed, final, brian_games, out = args
-    u = run_unit(seed, final, brian_games)
+    seed, final, brian_games, variant, out = args
+    u = run_unit(seed, final, brian_games, variant)
     path = _unit_path(out, seed)
     tmp = path.with_suffix(".tmp")
     tmp.write_text(json.dumps(u))
@@ -310,16 +343,26 @@ def main(argv=None) -> int:
                     "evaluation games, instead of the study set")
     ap.add_argument("--brian-games", type=limits.bounded_int(EVERY, 100_000, "a game count"),
                     default=1500, help="games of the BrianTeam stage (default 1500)")
+    ap.add_argument("--variant", help="train this change of the defaults instead: one of "
+                    f"{', '.join(sorted(VARIANTS))}, or NAME=VALUE[,NAME=VALUE] "
+                    "(units in OUT/KIND-VARIANT; no --doc)")
     ap.add_argument("--out", default="runs/stability", help="unit files go here")
     ap.add_argument("--workers", type=limits.workers, default=limits.cpu_count())
     ap.add_argument("--doc", help="rewrite the generated blocks of this file "
                     "(docs/learning.md) and its figure beside it")
     a = ap.parse_args(argv)
+    try:
+        variant_config(a.variant)
+    except ConfigError as exc:
+        ap.error(f"--variant: {exc}")
     kind = "final" if a.final else "study"
-    out = Path(a.out) / kind
+    name = "-".join([kind] + ([a.variant] if a.variant else [])
+                    + ([f"b{a.brian_games}"] if a.brian_games != 1500 else []))
+    out = Path(a.out) / name
     (out / "units").mkdir(parents=True, exist_ok=True)
     seeds = _seeds(a.final, a.seeds)
-    jobs = [(s, a.final, a.brian_games, out) for s in seeds if not _unit_path(out, s).exists()]
+    jobs = [(s, a.final, a.brian_games, a.variant, out) for s in seeds
+            if not _unit_path(out, s).exists()]
     print(f"stability: {len(jobs)} units to run", file=sys.stderr, flush=True)
     with get_context("spawn").Pool(a.workers) as pool:
         base = out / "always_attack.json"
@@ -333,7 +376,7 @@ def main(argv=None) -> int:
     text = summary_markdown(out, seeds)
     print(text)
     draw(out, seeds, out / "stability.png")
-    if a.doc:
+    if a.doc and not a.variant:
         blocks = {kind: text}
         if a.final:
             blocks["unseen"] = unseen_markdown(out, DEFAULT_FIELDED, seeds)

@@ -46,8 +46,12 @@ class LearnerConfig:
     exploration_k: float = 0.6  #: K: exploration rate epsilon(t) = K ** (t / exploration_tau_s)
     exploration_tau_s: float = 3.0  #: s of game time per factor K (restarts each game;
     #: the spec proposes 10)
+    exploration_floor: float = 0.0  #: epsilon never falls below this during a learning
+    #: game (0: the paper's schedule, which leaves the last ~100 s of a game unexplored)
     grid_rows: int = 3  #: GD rows (across the field, y)
     grid_cols: int = 3  #: GD columns (along the field, x; column 0 at the own goal)
+    state_ranks: int = 1  #: R: 1, the paper's state; 2..4, the state also holds the
+    #: robot's rank by distance to the ball among the field players (ranks >= R-1 merged)
     history_size: int = 10  #: HS: (state, action) entries rewarded by a goal
     immediate_reward: float = 1.0  #: I: magnitude of the immediate reward / punishment
     delayed_reward: float = 10.0  #: D: a goal adds alpha * (+-D / k) to the k-th latest entry
@@ -55,6 +59,8 @@ class LearnerConfig:
     #: shared table, and the signal is small against the noise)
     step_size: str = "counted"  #: constant (alpha) or counted (max(alpha, 1/visits) per
     #: entry: a sample average for an entry's first 1/alpha updates)
+    negative_step: float = 1.0  #: beta of hysteretic Q-learning: a negative TD error moves
+    #: Q by this fraction of the step (1: Watkins's rule, the paper's)
     action_gap: float = 0.0  #: kappa of advantage learning (0: Watkins's Q(lambda) as is)
     gamma: float = 0.9  #: discount per decision
     lam: float = 0.8  #: lambda of the eligibility traces
@@ -63,6 +69,10 @@ class LearnerConfig:
     decision_interval_s: float = 1.0  #: re-decide at least this often (s of game time)
     redecide_on_state_change: bool = False  #: also re-decide whenever the state changes
     #: (the spec's rule: ~1,500 decisions a game, each too short to tell actions apart)
+    shared_choice: bool = False  #: a field player deciding in the state in which a teammate
+    #: started its action less than decision_interval_s ago takes that action (greedy or
+    #: explored), so Q measures the group of robots sharing a state acting together, as a
+    #: shared greedy table makes them play; False: each robot draws its own (the paper's)
     redecide_after_kick: bool = True  #: also re-decide the tick after the robot kicked
     #: (False: a kicking action runs on, so its reward sees where the kicked ball went)
     progress_threshold: float = 0.05  #: m the ball must gain (lose) towards their goal
@@ -116,7 +126,7 @@ class LearnerConfig:
 
     @property
     def n_states(self) -> int:
-        return self.n_cells * 9
+        return self.n_cells * 9 * self.state_ranks
 
     @property
     def gd(self) -> str:
@@ -283,9 +293,13 @@ def validate(cfg: LearnerConfig) -> None:
 
     need(0.0 <= cfg.exploration_k <= 1.0,
          f"K (exploration_k) must be in [0, 1], got {cfg.exploration_k}")
+    need(0.0 <= cfg.exploration_floor <= 1.0,
+         f"exploration_floor must be in [0, 1], got {cfg.exploration_floor}")
     need(cfg.exploration_tau_s > 0, f"exploration_tau_s must be > 0, got {cfg.exploration_tau_s}")
     need(1 <= cfg.grid_rows <= 64 and 1 <= cfg.grid_cols <= 64,
          f"GD must be 1..64 x 1..64, got {cfg.grid_rows}x{cfg.grid_cols}")
+    need(1 <= cfg.state_ranks <= 4,
+         f"state_ranks must be 1 (the paper's state) .. 4, got {cfg.state_ranks}")
     need(1 <= cfg.history_size <= 10_000,
          f"HS (history_size) must be in 1..10000, got {cfg.history_size}")
     need(cfg.immediate_reward >= 0,
@@ -293,6 +307,8 @@ def validate(cfg: LearnerConfig) -> None:
     need(cfg.delayed_reward >= 0,
          f"D (delayed_reward) must be >= 0, got {cfg.delayed_reward}")
     need(0.0 < cfg.alpha <= 1.0, f"alpha must be in (0, 1], got {cfg.alpha}")
+    need(0.0 < cfg.negative_step <= 1.0,
+         f"negative_step must be in (0, 1], got {cfg.negative_step}")
     need(0.0 <= cfg.action_gap < 1.0, f"action_gap must be in [0, 1), got {cfg.action_gap}")
     need(0.0 <= cfg.gamma <= 1.0, f"gamma must be in [0, 1], got {cfg.gamma}")
     need(0.0 <= cfg.lam <= 1.0, f"lambda (lam) must be in [0, 1], got {cfg.lam}")

@@ -72,12 +72,12 @@ def randint(state, slot, n):
 
 
 @njit(cache=True)
-def epsilon_at(k, t_s, tau_s):
-    """Exploration rate at game time t_s: K ** (t / tau); 0 for K = 0 at every t (the
-    formula's 0 ** 0 = 1 at kick-off would make a "greedy" K = 0 explore there)."""
+def epsilon_at(k, t_s, tau_s, floor=0.0):
+    """Exploration rate at game time t_s: max(K ** (t / tau), floor); 0 for K = 0 at every
+    t (the formula's 0 ** 0 = 1 at kick-off would make a "greedy" K = 0 explore there)."""
     if k == 0.0:
         return 0.0
-    return k ** (t_s / tau_s)
+    return max(k ** (t_s / tau_s), floor)
 
 
 @njit(cache=True)
@@ -205,7 +205,7 @@ def _watkins_delta(q, s, a, r, s2, a2, gamma, lam, n_actions, gap):
 
 @njit(cache=True)
 def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_actions,
-                   visits, counted, gap):
+                   visits, counted, gap, negative_step=1.0):
     """One Watkins Q(lambda) step (see the module docstring). Returns delta.
 
     visits float64[like q]: how often each entry was updated as the current (s, a); it is
@@ -216,20 +216,26 @@ def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_action
     ``gap`` (kappa, 0 for Watkins's rule) is advantage learning's action-gap term (Baird
     1999; Bellemare et al. 2016): delta -= kappa * (max_b Q(s, b) - Q(s, a)), which
     widens the gap between the best action and the others so that greedy choice is not
-    decided by noise where one short action changes little."""
+    decided by noise where one short action changes little.
+
+    ``negative_step`` (beta, 1 for Watkins's rule) is hysteretic Q-learning's (Matignon et
+    al. 2007): a negative delta moves the entries by beta times their step, so that an
+    action is not blamed in full for what teammates' exploration did to its outcome."""
     delta, decay = _watkins_delta(q, s, a, r, s2, a2, gamma, lam, n_actions, gap)
-    _traced_step(q, e, s, a, delta, alpha, replacing, n_actions, visits, counted, decay)
+    step = delta * negative_step if delta < 0.0 else delta
+    _traced_step(q, e, s, a, step, alpha, replacing, n_actions, visits, counted, decay)
     return delta
 
 
 @njit(cache=True)
 def watkins_update_listed(q, e, active, s, a, r, s2, a2, alpha, gamma, lam, replacing,
-                          n_actions, visits, counted, gap):
+                          n_actions, visits, counted, gap, negative_step=1.0):
     """:func:`watkins_update`, bit for bit, visiting only the traces listed in ``active``
     (int64[1 + len(e)], kept by these ``*_listed`` functions: start it at count 0 with
     zero traces).  A few dozen traces are live at a time, of a table's thousands."""
     delta, decay = _watkins_delta(q, s, a, r, s2, a2, gamma, lam, n_actions, gap)
-    _listed_step(q, e, active, s, a, delta, alpha, replacing, n_actions, visits, counted,
+    step = delta * negative_step if delta < 0.0 else delta
+    _listed_step(q, e, active, s, a, step, alpha, replacing, n_actions, visits, counted,
                  decay)
     return delta
 

@@ -14,6 +14,11 @@ the own goal at ``x = -half_length``.  Then one table serves either side.
   it is there) minus (opponents in the cell): ``OURS`` (2) if > 0, ``THEIRS`` (1) if < 0,
   ``EQUAL`` (0) if 0.  A robot is in a cell when its centre is.
 - state index = ``(cell * 3 + closest) * 3 + dominance``, in ``0 .. rows*cols*9 - 1``.
+- optionally (``LearnerConfig.state_ranks`` = R > 1, not the paper's) the robot's ``rank``
+  by distance to the ball among the team's field players (0: nearest; ranks from R - 1 on
+  share one value), which tells apart the three robots that the paper's state gives one
+  state whenever a teammate is nearest: index ``paper_index * R + min(rank, R - 1)``.  With
+  R = 1 the index is the paper's.
 
 Everything is ``@njit``; only numpy and numba are needed.
 """
@@ -70,8 +75,32 @@ def encode(cell, closest, dominance):
 
 @njit(cache=True)
 def decode(index):
-    """(cell, closest, dominance) of a state index."""
+    """(cell, closest, dominance) of a paper state index (R = 1; else pass ``index // R``)."""
     return index // 9, (index // 3) % 3, index % 3
+
+
+@njit(cache=True, inline="always")
+def field_rank(team, n_field, me, see_others):
+    """Robot ``me``'s rank by distance to the ball among the field players
+    ``team[:n_field]`` (rows as :func:`fill_picture` fills them: column 2 the squared
+    distance, m^2): how many are strictly nearer, or as near with a lower row.  0 when
+    ``see_others`` is False (robots see nobody)."""
+    if not see_others:
+        return 0
+    q = team[me, 2]
+    rank = 0
+    for j in range(n_field):
+        if j != me and (team[j, 2] < q or (team[j, 2] == q and j < me)):
+            rank += 1
+    return rank
+
+
+@njit(cache=True, inline="always")
+def with_rank(index, rank, ranks):
+    """The state index extended by a rank (``ranks`` = R values; 1: the paper's index)."""
+    if ranks <= 1:
+        return index
+    return index * ranks + min(rank, ranks - 1)
 
 
 @njit(cache=True)
@@ -160,18 +189,21 @@ def state_from_picture(ball_cell, team, n_team, me, see_others, opps, n_opps, bx
     return encode(ball_cell, closest_code(q_me, q_mate, q_opp), dominance_code(ours, theirs))
 
 
-def n_states(rows: int, cols: int) -> int:
-    return rows * cols * 9
+def n_states(rows: int, cols: int, ranks: int = 1) -> int:
+    return rows * cols * 9 * ranks
 
 
 def cell_name(cell: int, cols: int) -> str:
     return f"cell{cell}(r{cell // cols},c{cell % cols})"
 
 
-def state_names(rows: int, cols: int) -> list[str]:
-    """Readable names, e.g. ``cell4(r1,c1)/me/ours``, in state-index order."""
+def state_names(rows: int, cols: int, ranks: int = 1) -> list[str]:
+    """Readable names, e.g. ``cell4(r1,c1)/me/ours`` (``.../rank2`` with ranks > 1), in
+    state-index order."""
     out = []
-    for s in range(n_states(rows, cols)):
-        cell, cl, dom = s // 9, (s // 3) % 3, s % 3
-        out.append(f"{cell_name(cell, cols)}/{CLOSEST_NAMES[cl]}/{DOMINANCE_NAMES[dom]}")
+    for s in range(n_states(rows, cols, ranks)):
+        base, rank = divmod(s, ranks)
+        cell, cl, dom = base // 9, (base // 3) % 3, base % 3
+        name = f"{cell_name(cell, cols)}/{CLOSEST_NAMES[cl]}/{DOMINANCE_NAMES[dom]}"
+        out.append(name if ranks == 1 else f"{name}/rank{rank}")
     return out

@@ -92,7 +92,7 @@ class ExperienceTable:
             "closest_values": list(CLOSEST_NAMES),
             "dominance_values": list(DOMINANCE_NAMES),
             "actions": list(ACTIONS),
-            "states": state_names(cfg.grid_rows, cfg.grid_cols),
+            "states": state_names(cfg.grid_rows, cfg.grid_cols, cfg.state_ranks),
             "config": cfg.to_dict(),
             "games_played": int(self.games_played),
             "q": np.asarray(self.q, dtype=np.float64).tolist(),
@@ -201,11 +201,14 @@ class ExperienceTable:
         return table
 
     def check_compatible(self, config: LearnerConfig, where: str = "table") -> None:
-        """Refuse a table whose state space differs from the config's (GD)."""
+        """Refuse a table whose state space differs from the config's (GD, ranks)."""
         if (self.config.grid_rows, self.config.grid_cols) != (config.grid_rows,
                                                                 config.grid_cols):
             raise FileFormatError(f"{where}: table grid GD {self.config.gd} differs from the "
                                   f"config's GD {config.gd}")
+        if self.config.state_ranks != config.state_ranks:
+            raise FileFormatError(f"{where}: table has state_ranks {self.config.state_ranks}, "
+                                  f"the config {config.state_ranks}")
 
 
 def _refuse_constant(name: str):

@@ -74,14 +74,16 @@ from antsoccer.sim.sensing import team_range, time_ms
 from antsoccer.sim.state import I_TICK
 from antsoccer.teams import learner_tick as LT
 
-LAYOUT_VERSION = 6  # 3: the visit counts after the Q table; 4: lists of live traces;
-# 5: the scratch of LT.act_all before the Q table; 6: the policy table after the counts
+LAYOUT_VERSION = 7  # 3: the visit counts after the Q table; 4: lists of live traces;
+# 5: the scratch of LT.act_all before the Q table; 6: the policy table after the counts;
+# 7: the learner's parameters hold state_ranks (LT.L_RANKS)
 N_ACT = QL.N_ACTIONS
 NMAX = MAX_TEAM_SIZE  # robots a memory can serve (any team size up to this)
 
 # fmem slots after the learner's parameters (fmem[:LT.LP], slots LT.L_*)
 F_REWARD_SUM, F_REWARD_N = LT.LP, LT.LP + 1
 F_TEAM = 48  # LT.TF slots: the per-team state of the tick (LT.TF_*)
+assert F_REWARD_N < F_TEAM, "the learner's parameters outgrew the fmem header"
 F_DIAG = 64  # 2 x 15 slots: sum and count of immediate rewards per (closest, action)
 F_LANES = 128  # LT.LANES slots: the scratch of LT.act_all
 F_HEADER = F_LANES + LT.LANES
@@ -228,22 +230,28 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
 
     for i in range(n):
         k = first + i
-        s_now = LT.robot_state(st, ph, i, n, mates, opps, tf, ti, rows, cols)
+        s_now = LT.robot_state(st, ph, fmem, i, n, mates, opps, tf, ti, rows, cols)
         if i != goalie_i and LT.decision_due(fmem, ri, i, s_now, t_ms, js):
             if forced >= 0:
                 a2 = forced
                 explored = False
             else:
                 if eps < 0.0:
-                    eps = QL.epsilon_at(fmem[LT.L_K], t_ms / 1000.0, fmem[LT.L_TAU])
-                a2, explored = QL.choose(policy, s_now, N_ACT, eps, imem, IM_RNG)
+                    eps = QL.epsilon_at(fmem[LT.L_K], t_ms / 1000.0, fmem[LT.L_TAU],
+                                         fmem[LT.L_EPS_FLOOR])
+                a2 = LT.shared_action(fmem, ri, i, n_field, s_now, t_ms)
+                if a2 >= 0:
+                    explored = policy[s_now * N_ACT + a2] != QL.max_q(policy, s_now, N_ACT)
+                else:
+                    a2, explored = QL.choose(policy, s_now, N_ACT, eps, imem, IM_RNG)
             act = ri[i, LT.RI_ACTION]
             if ri[i, LT.RI_PENDING] != 0:
                 # the reward is counted also when frozen or forced (diagnostics)
                 r = LT.finished_reward(fmem, ri, rf, i, tf)
                 fmem[F_REWARD_SUM] += r
                 fmem[F_REWARD_N] += 1.0
-                dslot = ((ri[i, LT.RI_STATE] // 3) % 3) * N_ACT + act
+                closest = (ri[i, LT.RI_STATE] // int(fmem[LT.L_RANKS]) // 3) % 3
+                dslot = closest * N_ACT + act
                 fmem[F_DIAG + dslot] += r
                 fmem[F_DIAG + 15 + dslot] += 1.0
                 if learning:
@@ -252,7 +260,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
                         imem[oa + i * (sa + 1):oa + (i + 1) * (sa + 1)], ri[i, LT.RI_STATE],
                         act, r, s_now, a2, fmem[LT.L_ALPHA], fmem[LT.L_GAMMA],
                         fmem[LT.L_LAMBDA], fmem[LT.L_REPLACING] != 0.0, N_ACT, visits,
-                        counted, fmem[LT.L_GAP])
+                        counted, fmem[LT.L_GAP], fmem[LT.L_NEG])
                     imem[IM_UPDATES] += 1
             if learning:
                 head, count = history_push(imem[oh + i * hs:oh + (i + 1) * hs], hs,

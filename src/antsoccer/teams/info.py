@@ -51,11 +51,14 @@ def _braitenberg_info(cfg, side, memory):
     info.setdefault("kind", "braitenberg")
     info.setdefault("actions", list(BRAITENBERG_ACTIONS))
     rows, cols = info.get("grid", (3, 3))
+    ranks = info.get("ranks", 1)
     if memory is not None:
-        imem = memory[1]
+        fmem, imem = memory
         if len(imem) > max(B.IM_ROWS, B.IM_COLS) and imem[B.IM_ROWS] > 0:
             rows, cols = int(imem[B.IM_ROWS]), int(imem[B.IM_COLS])
+            ranks = int(fmem[B.LT.L_RANKS])
     info["grid"] = [int(rows), int(cols)]
+    info["ranks"] = int(ranks)
     return info
 
 

@@ -51,7 +51,13 @@ from antsoccer.behaviors import actions as A
 from antsoccer.config import MAX_TEAM_SIZE
 from antsoccer.learning.config import DELAYED_MODES
 from antsoccer.learning.rewards import REWARD_MODES, action_reward, touch_events
-from antsoccer.learning.state import cell_of, fill_picture, state_from_picture
+from antsoccer.learning.state import (
+    cell_of,
+    field_rank,
+    fill_picture,
+    state_from_picture,
+    with_rank,
+)
 from antsoccer.sim.fdlibm_lanes import atan2_lanes, padded
 from antsoccer.sim.sensing import (
     can_kick,
@@ -68,8 +74,9 @@ from antsoccer.sim.state import C_KICK, I_TICK
 # -- the learner's parameter slots (after the behaviour block) ---------------------------
 (L_K, L_TAU, L_ALPHA, L_GAMMA, L_LAMBDA, L_REPLACING, L_PROB_EPS, L_INTERVAL, L_PROGRESS,
  L_TOUCH_MARGIN, L_I, L_D, L_REWARD_MODE, L_ON_CHANGE, L_ON_KICK, L_DELAYED_MODE,
- L_COUNTED, L_GAP) = range(A.N_PARAMS, A.N_PARAMS + 18)
-LP = A.N_PARAMS + 18
+ L_COUNTED, L_GAP, L_RANKS, L_SHARED, L_EPS_FLOOR, L_NEG) = range(A.N_PARAMS,
+                                                                 A.N_PARAMS + 22)
+LP = A.N_PARAMS + 22
 
 # -- per field player: ints (slots RI_*) and floats (slots RF_*) --------------------------
 # current action (-1: none yet) and the state it started in; a finished action is owed its
@@ -126,6 +133,10 @@ def learner_params(cfg, interval: float | None = None, on_kick: bool | None = No
     p[L_DELAYED_MODE] = float(DELAYED_MODES.index(cfg.delayed_reward_mode))
     p[L_COUNTED] = 1.0 if cfg.step_size == "counted" else 0.0
     p[L_GAP] = cfg.action_gap
+    p[L_RANKS] = float(cfg.state_ranks)
+    p[L_SHARED] = 1.0 if cfg.shared_choice else 0.0
+    p[L_EPS_FLOOR] = cfg.exploration_floor
+    p[L_NEG] = cfg.negative_step
     change = cfg.redecide_on_state_change if on_change is None else on_change
     p[L_ON_CHANGE] = 1.0 if change else 0.0
     kick = cfg.redecide_after_kick if on_kick is None else on_kick
@@ -213,12 +224,17 @@ def sense(st, ph, side, first, n, lp, mates, opps, tf, ti, ri, rf, rows, cols):
 
 
 @njit(cache=True, inline="always")
-def robot_state(st, ph, i, n, mates, opps, tf, ti, rows, cols):
+def robot_state(st, ph, lp, i, n, mates, opps, tf, ti, rows, cols):
     """Robot i's state index (ballCell, closest, dominance) from this tick's picture
-    (:func:`sense`): :func:`~antsoccer.learning.state.state_of`, bit for bit."""
-    return state_from_picture(ti[TI_CELL], mates, n, i, st.ints[I_TICK] > 0, opps,
-                              ti[TI_NO], tf[TF_BX], tf[TF_BY], ph.half_length,
-                              ph.half_width, rows, cols)
+    (:func:`sense`): :func:`~antsoccer.learning.state.state_of`, bit for bit; with
+    ``lp[L_RANKS]`` > 1 extended by its rank among the n - 1 field players."""
+    see = st.ints[I_TICK] > 0
+    s = state_from_picture(ti[TI_CELL], mates, n, i, see, opps, ti[TI_NO], tf[TF_BX],
+                           tf[TF_BY], ph.half_length, ph.half_width, rows, cols)
+    ranks = int(lp[L_RANKS])
+    if ranks > 1:
+        s = with_rank(s, field_rank(mates, n - 1, i, see), ranks)
+    return s
 
 
 @njit(cache=True, inline="always")
@@ -232,6 +248,19 @@ def decision_due(lp, ri, i, s_now, now, js):
             or (lp[L_ON_KICK] != 0.0 and ri[i, RI_KICKED] != 0)
             or now - ri[i, RI_LAST] >= lp[L_INTERVAL]
             or js != 0)
+
+
+@njit(cache=True, inline="always")
+def shared_action(lp, ri, i, n_field, s_now, now):
+    """The action of a field player other than i that started it in state s_now less than
+    ``lp[L_INTERVAL]`` ago (the first such), or -1 (``lp[L_SHARED]`` off: always -1)."""
+    if lp[L_SHARED] == 0.0:
+        return -1
+    for j in range(n_field):
+        if (j != i and ri[j, RI_ACTION] >= 0 and ri[j, RI_STATE] == s_now
+                and now - ri[j, RI_LAST] < lp[L_INTERVAL]):
+            return ri[j, RI_ACTION]
+    return -1
 
 
 @njit(cache=True, inline="always")

@@ -51,7 +51,9 @@ def side_info(meta: dict, side: int) -> dict:
         actions = info.get("actions")
         if not (isinstance(actions, list) and len(actions) >= 5):
             actions = list(BRAITENBERG_ACTIONS)
+        ranks = info.get("ranks", 1)
         return {"kind": "braitenberg", "grid": _grid(info.get("grid", (3, 3))),
+                "ranks": ranks if isinstance(ranks, int) and 1 <= ranks <= 4 else 1,
                 "actions": [str(a) for a in actions]}
     if kind == "market":
         roles = info.get("roles")
@@ -73,20 +75,23 @@ def learner_side(infos: list[dict]) -> int | None:
     return None
 
 
-def decode_state(index: int, rows: int, cols: int) -> tuple[int, int, int, int, int]:
+def decode_state(index: int, rows: int, cols: int, ranks: int = 1
+                 ) -> tuple[int, int, int, int, int]:
     """(cell, row, col, closest, dominance) of a state index (the team's own frame)."""
-    index = int(index)
+    index = int(index) // ranks
     cell, closest, dom = index // 9, (index // 3) % 3, index % 3
     return cell, cell // cols, cell % cols, closest, dom
 
 
-def state_text(index: int, rows: int, cols: int) -> str:
+def state_text(index: int, rows: int, cols: int, ranks: int = 1) -> str:
     """A state in words: "ball in cell 4; an opponent is nearest; more of us in the ball's
-    cell" (cells numbered in the team's own frame, 0 at its own goal's left corner)."""
-    if not 0 <= int(index) < rows * cols * 9:
+    cell" (cells numbered in the team's own frame, 0 at its own goal's left corner; with
+    ranks > 1 also the robot's rank by distance to the ball)."""
+    if not 0 <= int(index) < rows * cols * 9 * ranks:
         return "-"
-    cell, _, _, cl, dom = decode_state(index, rows, cols)
-    return f"ball in cell {cell}; {CLOSEST_WORDS[cl]}; {DOMINANCE_WORDS[dom]}"
+    cell, _, _, cl, dom = decode_state(index, rows, cols, ranks)
+    text = f"ball in cell {cell}; {CLOSEST_WORDS[cl]}; {DOMINANCE_WORDS[dom]}"
+    return text if ranks == 1 else f"{text}; rank {int(index) % ranks}"
 
 
 def cell_of(x: float, y: float, L: float, W: float, rows: int, cols: int) -> tuple[int, int]:

@@ -161,12 +161,14 @@
     side === 1 ? (rows - 1 - r) * cols + (cols - 1 - c) : r * cols + c;
 
   /** A state in words: "ball in cell 4 (row 1, col 1); an opponent is nearest; ...". */
-  function stateText(s, rows, cols) {
-    if (!(s >= 0 && s < rows * cols * 9)) return "-";
-    const cell = Math.floor(s / 9), cl = Math.floor(s / 3) % 3, dom = s % 3;
+  function stateText(s, rows, cols, ranks) {
+    if (!(s >= 0 && s < rows * cols * 9 * ranks)) return "-";
+    const b = Math.floor(s / ranks), rank = s % ranks;
+    const cell = Math.floor(b / 9), cl = Math.floor(b / 3) % 3, dom = b % 3;
     const lb = S.labels;
     return `ball in cell ${cell} (row ${Math.floor(cell / cols)}, col ${cell % cols}); ` +
-      `${lb.closest_words[cl]}; ${lb.dominance_words[dom]}`;
+      `${lb.closest_words[cl]}; ${lb.dominance_words[dom]}` +
+      (ranks > 1 ? `; rank ${rank} by distance to the ball` : "");
   }
 
   /** [colour, label, detail] of robot k at tick t for the enabled overlays, or null. */
@@ -177,7 +179,7 @@
       if (!(a0 >= 0 && a0 < lb.action_short.length)) return null;
       const [rows, cols] = info.grid;
       return [lb.action_colours[a0], lb.action_short[a0],
-        a0 === 5 ? "" : stateText(a1, rows, cols)];
+        a0 === 5 ? "" : stateText(a1, rows, cols, info.ranks || 1)];
     }
     if (info.kind === "market" && (forTable || S.overlays.roles)) {
       const roles = info.roles || lb.roles;
@@ -361,7 +363,7 @@
     const [rows, cols] = G.grid;
     const w = Math.max(240, cv.clientWidth || panel.clientWidth - 20);
     const pw = (w - (cols - 1) * 6) / cols, cellH = Math.max(6, Math.min(12, pw / 5 * 0.55));
-    const ph = 16 + 9 * cellH;
+    const ph = 16 + (G.table.S / (rows * cols)) * cellH;
     const h = Math.round(rows * ph + (rows - 1) * 6 + 14);
     const dpr = window.devicePixelRatio || 1;
     cv.width = Math.round(w * dpr); cv.height = Math.round(h * dpr); cv.style.height = h + "px";
@@ -387,7 +389,7 @@
     // the ball's cell as the learner numbers it
     const [br, bc] = cellOf(G.ball[t * 2], G.ball[t * 2 + 1], rows, cols);
     const ballCell = ownCell(br, bc, rows, cols, tb.side);
-    const cw = H.pw / A;
+    const cw = H.pw / A, per = tb.S / (rows * cols);  // states per cell: 9 x ranks
     const at = (cell, s9, a) => {
       const r = Math.floor(cell / cols), c = cell % cols;
       const x = c * (H.pw + 6), y = (rows - 1 - r) * (H.ph + 6);
@@ -399,20 +401,20 @@
       d.fillStyle = cell === ballCell ? "#fff" : "#9aa8a0";
       d.font = (cell === ballCell ? "bold " : "") + "10px system-ui, sans-serif";
       d.fillText(`cell ${cell}` + (cell === ballCell ? "  (ball)" : ""), x0, y0 - 13);
-      for (let s9 = 0; s9 < 9; s9++) for (let a = 0; a < A; a++) {
-        const i = (cell * 9 + s9) * A + a;
+      for (let s9 = 0; s9 < per; s9++) for (let a = 0; a < A; a++) {
+        const i = (cell * per + s9) * A + a;
         const [x, y] = at(cell, s9, a);
         d.fillStyle = viridis(data[base + i] / vmax);
         d.fillRect(x, y, cw - 1, H.cellH - 1);
       }
       if (cell === ballCell) {
         d.strokeStyle = "#fff"; d.lineWidth = 1;
-        d.strokeRect(x0 - 1.5, y0 - 1.5, H.pw + 2, 9 * H.cellH + 2);
+        d.strokeRect(x0 - 1.5, y0 - 1.5, H.pw + 2, per * H.cellH + 2);
       }
     }
     for (let i = 0; i < SA; i++) {
       if (age[i] < 0) continue;
-      const s = Math.floor(i / A), a = i % A, [x, y] = at(Math.floor(s / 9), s % 9, a);
+      const s = Math.floor(i / A), a = i % A, [x, y] = at(Math.floor(s / per), s % per, a);
       d.strokeStyle = `rgba(255,90,60,${(1 - age[i] / FLASH_TICKS).toFixed(3)})`;
       d.lineWidth = 2; d.strokeRect(x - 0.5, y - 0.5, cw, H.cellH);
     }
@@ -421,7 +423,7 @@
     for (let k = first; k < last; k++) {
       const a0 = G.aux[(t * G.N + k) * 2], s = G.aux[(t * G.N + k) * 2 + 1];
       if (!(a0 >= 0 && a0 < A && s >= 0 && s < tb.S)) continue;
-      const [x, y] = at(Math.floor(s / 9), s % 9, a0);
+      const [x, y] = at(Math.floor(s / per), s % per, a0);
       d.fillStyle = S.labels.action_colours[a0]; d.strokeStyle = "#000"; d.lineWidth = 1;
       d.beginPath(); d.arc(x + cw / 2, y + H.cellH / 2, Math.min(cw, H.cellH) * 0.32, 0, 2 * Math.PI);
       d.fill(); d.stroke();
