@@ -31,8 +31,8 @@ from pathlib import Path
 import numpy as np
 
 from antsoccer import limits
-from antsoccer.experiments.ablation import MATCH, _Parser, bootstrap, fmt, stage_metrics
 from antsoccer.errors import ConfigError
+from antsoccer.experiments.ablation import MATCH, _Parser, bootstrap, fmt, stage_metrics
 from antsoccer.experiments.curriculum import game_seed
 from antsoccer.learning.score import score_rate
 from antsoccer.training import play_game
