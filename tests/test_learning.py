@@ -283,9 +283,43 @@ def test_traces_replacing_decay_and_cut_on_exploration():
     assert e2[1] == pytest.approx(1.5 * 0.72)
 
 
+def test_exploration_floor_keeps_a_learning_game_exploring_and_k_zero_greedy():
+    assert QL.epsilon_at(0.6, 60.0, 3.0, 0.05) == 0.05
+    assert QL.epsilon_at(0.6, 0.0, 3.0, 0.05) == 1.0
+    assert QL.epsilon_at(0.0, 60.0, 3.0, 0.05) == 0.0  # frozen teams stay greedy
+    with pytest.raises(ConfigError, match="exploration_floor"):
+        LearnerConfig(exploration_floor=1.5)
+
+
+def test_negative_step_damps_only_negative_td_errors():
+    """Hysteretic Q-learning: a negative delta moves Q by beta times the step."""
+    for r, beta, expected in ((1.0, 0.5, 0.1), (-1.0, 0.5, -0.05), (-1.0, 1.0, -0.1)):
+        q = np.zeros(10)
+        e = np.zeros(10)
+        QL.watkins_update(q, e, 0, 1, r, 1, 2, 0.1, 0.9, 0.8, True, 5, _visits(q), False, 0.0,
+                          beta)
+        assert q[1] == pytest.approx(expected)
+    with pytest.raises(ConfigError, match="negative_step"):
+        LearnerConfig(negative_step=0.0)
+
+
+def test_sarsa_bootstraps_on_the_next_action_and_keeps_traces_on_exploration():
+    q = np.zeros(2 * 5)
+    q[5 + 2] = 1.0  # greedy action of state 1 is 2 ...
+    q[5 + 4] = 0.5  # ... and the next action taken is 4 (exploratory)
+    e = np.zeros(10)
+    delta = QL.watkins_update(q, e, 0, 1, 0.0, 1, 4, 0.1, 0.9, 0.8, True, 5, _visits(q),
+                              False, 0.0, 1.0, True)
+    assert delta == pytest.approx(0.9 * 0.5)
+    assert e[1] == pytest.approx(0.72)  # not cut
+    with pytest.raises(ConfigError, match="td_rule must be one of watkins, sarsa"):
+        LearnerConfig(td_rule="expected")
+
+
 @settings(max_examples=60, deadline=None)
-@given(st.integers(0, 2**31), st.booleans(), st.booleans(), st.sampled_from([0.0, 0.3]))
-def test_listed_traces_are_the_dense_update(seed, replacing, counted, gap):
+@given(st.integers(0, 2**31), st.booleans(), st.booleans(), st.sampled_from([0.0, 0.3]),
+       st.sampled_from([1.0, 0.4]), st.booleans())
+def test_listed_traces_are_the_dense_update(seed, replacing, counted, gap, beta, sarsa):
     """The learning team's Q(lambda) over its list of live traces changes the table, the
     traces and the visits exactly as the dense update over every entry does, across
     greedy steps, cuts on exploration, terminal steps and clears at goals."""
@@ -312,9 +346,9 @@ def test_listed_traces_are_the_dense_update(seed, replacing, counted, gap):
             d1 = d2 = 0.0
         else:
             d1 = QL.watkins_update(q, e, s, a, r, s2, a2, 0.1, 0.9, 0.95, replacing, A, v,
-                                   counted, gap)
+                                   counted, gap, beta, sarsa)
             d2 = QL.watkins_update_listed(q2, e2, active, s, a, r, s2, a2, 0.1, 0.9, 0.95,
-                                          replacing, A, v2, counted, gap)
+                                          replacing, A, v2, counted, gap, beta, sarsa)
         assert d1 == d2
         np.testing.assert_array_equal(q, q2)
         np.testing.assert_array_equal(e, e2)

@@ -109,7 +109,7 @@ class TabularAgent:
                                           rewards[a], s, a2, c.alpha, c.gamma, c.lam,
                                           c.replacing_traces, N_ACT, self.visits,
                                           c.step_size == "counted", c.action_gap,
-                                          c.negative_step)
+                                          c.negative_step, c.td_rule == "sarsa")
                     head[i], count[i] = history_push(hist[i], hs, head[i], count[i],
                                                      s * N_ACT + a2)
                 pending[i] = True

@@ -263,6 +263,37 @@ def summary_markdown(out: Path, seeds: list[int]) -> str:
     return "\n".join(head + lines)
 
 
+def variants_markdown(root: Path, seeds: list[int]) -> str:
+    """The study seeds' default beside every variant stored under ``root`` (directories
+    ``study-VARIANT``), one row each, fielding ``avg300``: the figures that decide whether
+    a change meets the unseen-teams goal."""
+    rows = [("the defaults", root / "study")] + [
+        (d.name.removeprefix("study-"), d) for d in sorted(root.glob("study-*"))]
+    attack = _attack(root / "study")
+    lines = ["| variant (study seeds, `avg300`) | frozen vs BrianTeam (worst seed) | swing, "
+             "worst seed | online, last 30 | " + " | ".join(f"vs {o}" for o in UNSEEN) + " |",
+             "|---|---|---|---|" + "---|" * len(UNSEEN)]
+    if attack:
+        lines.append(f"| everyone always attacks | {_sr(attack['brian']):+.2f} | | | "
+                     + " | ".join(f"{_sr(attack[o]):+.2f}" for o in UNSEEN) + " |")
+    for label, d in rows:
+        units = load_units(d, seeds)
+        if len(units) < len(seeds):
+            continue
+        m = [unit_metrics(u, DEFAULT_FIELDED) for u in units]
+        b = units[0]["brian_games"]
+        label = label.removesuffix(f"-b{b}")
+        name = label if label == "the defaults" else f"`{label}`"
+        if b != 1500:
+            name += f" ({b} BrianTeam games)"
+        lines.append(
+            f"| {name} | {fmt(bootstrap([x['frozen'] for x in m]))} "
+            f"({min(x['frozen'] for x in m):+.2f}) | {max(x['swing'] for x in m):.2f} | "
+            f"{np.mean([x['brian']['last_sr'] for x in m]):+.2f} | "
+            + " | ".join(fmt(bootstrap([x["unseen"][o] for x in m])) for o in UNSEEN) + " |")
+    return "\n".join(lines)
+
+
 def unseen_markdown(out: Path, name: str, seeds: list[int]) -> str:
     """Every team the learner never trained on, one row each: the fielded tables'
     score-rate (interval over training seeds, worst seed) beside everyone always
@@ -345,7 +376,7 @@ def main(argv=None) -> int:
                     default=1500, help="games of the BrianTeam stage (default 1500)")
     ap.add_argument("--variant", help="train this change of the defaults instead: one of "
                     f"{', '.join(sorted(VARIANTS))}, or NAME=VALUE[,NAME=VALUE] "
-                    "(units in OUT/KIND-VARIANT; no --doc)")
+                    "(units in OUT/KIND-VARIANT; --doc: the study's variants block)")
     ap.add_argument("--out", default="runs/stability", help="unit files go here")
     ap.add_argument("--workers", type=limits.workers, default=limits.cpu_count())
     ap.add_argument("--doc", help="rewrite the generated blocks of this file "
@@ -376,7 +407,10 @@ def main(argv=None) -> int:
     text = summary_markdown(out, seeds)
     print(text)
     draw(out, seeds, out / "stability.png")
-    if a.doc and not a.variant:
+    if a.doc and a.variant:
+        if not a.final:
+            write_doc(Path(a.doc), {"variants": variants_markdown(Path(a.out), seeds)})
+    elif a.doc:
         blocks = {kind: text}
         if a.final:
             blocks["unseen"] = unseen_markdown(out, DEFAULT_FIELDED, seeds)

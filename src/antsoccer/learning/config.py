@@ -36,6 +36,8 @@ ALIASES = {
 DELAYED_MODES = ("per_robot", "once", "target", "terminal", "per_robot_target")
 #: the learning rate's rule (``step_size``)
 STEP_SIZES = ("constant", "counted")
+#: the temporal-difference rule (``td_rule``)
+TD_RULES = ("watkins", "sarsa")
 
 
 @dataclass(frozen=True)
@@ -59,6 +61,8 @@ class LearnerConfig:
     #: shared table, and the signal is small against the noise)
     step_size: str = "counted"  #: constant (alpha) or counted (max(alpha, 1/visits) per
     #: entry: a sample average for an entry's first 1/alpha updates)
+    td_rule: str = "watkins"  #: watkins (Q(lambda), the paper's: bootstrap on the best next
+    #: action, exploration cuts the traces) or sarsa (SARSA(lambda): on the next action taken)
     negative_step: float = 1.0  #: beta of hysteretic Q-learning: a negative TD error moves
     #: Q by this fraction of the step (1: Watkins's rule, the paper's)
     action_gap: float = 0.0  #: kappa of advantage learning (0: Watkins's Q(lambda) as is)
@@ -344,6 +348,8 @@ def validate(cfg: LearnerConfig) -> None:
     need(cfg.delayed_reward_mode in DELAYED_MODES,
          f"delayed_reward_mode must be one of {', '.join(DELAYED_MODES)}, "
          f"got {cfg.delayed_reward_mode!r}")
+    need(cfg.td_rule in TD_RULES,
+         f"td_rule must be one of {', '.join(TD_RULES)}, got {cfg.td_rule!r}")
     need(cfg.step_size in STEP_SIZES,
          f"step_size must be one of {', '.join(STEP_SIZES)}, got {cfg.step_size!r}")
     need(cfg.support_lane_sphere > 0,

@@ -192,8 +192,11 @@ def clear_listed(e, active):
 
 
 @njit(cache=True, inline="always")
-def _watkins_delta(q, s, a, r, s2, a2, gamma, lam, n_actions, gap):
-    """(delta, trace decay) of a Watkins step (see :func:`watkins_update`)."""
+def _watkins_delta(q, s, a, r, s2, a2, gamma, lam, n_actions, gap, sarsa=False):
+    """(delta, trace decay) of a Watkins step (see :func:`watkins_update`); with ``sarsa``
+    of a SARSA(lambda) step: the next action's value, traces never cut."""
+    if sarsa:
+        return r + gamma * q[s2 * n_actions + a2] - q[s * n_actions + a], gamma * lam
     best = max_q(q, s2, n_actions)
     # a* = a2 when a2 ties for the best, so Q(s2, a*) = best either way
     greedy_next = q[s2 * n_actions + a2] == best
@@ -205,7 +208,7 @@ def _watkins_delta(q, s, a, r, s2, a2, gamma, lam, n_actions, gap):
 
 @njit(cache=True)
 def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_actions,
-                   visits, counted, gap, negative_step=1.0):
+                   visits, counted, gap, negative_step=1.0, sarsa=False):
     """One Watkins Q(lambda) step (see the module docstring). Returns delta.
 
     visits float64[like q]: how often each entry was updated as the current (s, a); it is
@@ -220,8 +223,11 @@ def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_action
 
     ``negative_step`` (beta, 1 for Watkins's rule) is hysteretic Q-learning's (Matignon et
     al. 2007): a negative delta moves the entries by beta times their step, so that an
-    action is not blamed in full for what teammates' exploration did to its outcome."""
-    delta, decay = _watkins_delta(q, s, a, r, s2, a2, gamma, lam, n_actions, gap)
+    action is not blamed in full for what teammates' exploration did to its outcome.
+
+    ``sarsa``: the on-policy rule instead (Rummery and Niranjan 1994): delta bootstraps on
+    Q(s2, a2) and exploration does not cut the traces."""
+    delta, decay = _watkins_delta(q, s, a, r, s2, a2, gamma, lam, n_actions, gap, sarsa)
     step = delta * negative_step if delta < 0.0 else delta
     _traced_step(q, e, s, a, step, alpha, replacing, n_actions, visits, counted, decay)
     return delta
@@ -229,11 +235,12 @@ def watkins_update(q, e, s, a, r, s2, a2, alpha, gamma, lam, replacing, n_action
 
 @njit(cache=True)
 def watkins_update_listed(q, e, active, s, a, r, s2, a2, alpha, gamma, lam, replacing,
-                          n_actions, visits, counted, gap, negative_step=1.0):
+                          n_actions, visits, counted, gap, negative_step=1.0,
+                          sarsa=False):
     """:func:`watkins_update`, bit for bit, visiting only the traces listed in ``active``
     (int64[1 + len(e)], kept by these ``*_listed`` functions: start it at count 0 with
     zero traces).  A few dozen traces are live at a time, of a table's thousands."""
-    delta, decay = _watkins_delta(q, s, a, r, s2, a2, gamma, lam, n_actions, gap)
+    delta, decay = _watkins_delta(q, s, a, r, s2, a2, gamma, lam, n_actions, gap, sarsa)
     step = delta * negative_step if delta < 0.0 else delta
     _listed_step(q, e, active, s, a, step, alpha, replacing, n_actions, visits, counted,
                  decay)

@@ -260,7 +260,7 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
                         imem[oa + i * (sa + 1):oa + (i + 1) * (sa + 1)], ri[i, LT.RI_STATE],
                         act, r, s_now, a2, fmem[LT.L_ALPHA], fmem[LT.L_GAMMA],
                         fmem[LT.L_LAMBDA], fmem[LT.L_REPLACING] != 0.0, N_ACT, visits,
-                        counted, fmem[LT.L_GAP], fmem[LT.L_NEG])
+                        counted, fmem[LT.L_GAP], fmem[LT.L_NEG], fmem[LT.L_SARSA] != 0.0)
                     imem[IM_UPDATES] += 1
             if learning:
                 head, count = history_push(imem[oh + i * hs:oh + (i + 1) * hs], hs,

@@ -74,9 +74,9 @@ from antsoccer.sim.state import C_KICK, I_TICK
 # -- the learner's parameter slots (after the behaviour block) ---------------------------
 (L_K, L_TAU, L_ALPHA, L_GAMMA, L_LAMBDA, L_REPLACING, L_PROB_EPS, L_INTERVAL, L_PROGRESS,
  L_TOUCH_MARGIN, L_I, L_D, L_REWARD_MODE, L_ON_CHANGE, L_ON_KICK, L_DELAYED_MODE,
- L_COUNTED, L_GAP, L_RANKS, L_SHARED, L_EPS_FLOOR, L_NEG) = range(A.N_PARAMS,
-                                                                 A.N_PARAMS + 22)
-LP = A.N_PARAMS + 22
+ L_COUNTED, L_GAP, L_RANKS, L_SHARED, L_EPS_FLOOR, L_NEG, L_SARSA) = range(
+     A.N_PARAMS, A.N_PARAMS + 23)
+LP = A.N_PARAMS + 23
 
 # -- per field player: ints (slots RI_*) and floats (slots RF_*) --------------------------
 # current action (-1: none yet) and the state it started in; a finished action is owed its
@@ -137,6 +137,7 @@ def learner_params(cfg, interval: float | None = None, on_kick: bool | None = No
     p[L_SHARED] = 1.0 if cfg.shared_choice else 0.0
     p[L_EPS_FLOOR] = cfg.exploration_floor
     p[L_NEG] = cfg.negative_step
+    p[L_SARSA] = 1.0 if cfg.td_rule == "sarsa" else 0.0
     change = cfg.redecide_on_state_change if on_change is None else on_change
     p[L_ON_CHANGE] = 1.0 if change else 0.0
     kick = cfg.redecide_after_kick if on_kick is None else on_kick
