@@ -147,7 +147,7 @@ def _frozen_builtin(q, opponent, side, seed):
 def test_env_with_frozen_table_replays_the_builtin_team(opponent, side):
     """The macro-action env, driven by a frozen table deciding as the built-in learner
     does, plays the built-in team's games: same decisions, same world, same score-rate."""
-    q = np.random.default_rng(1).normal(size=(81, 5))
+    q = np.random.default_rng(1).normal(size=(LearnerConfig().n_states, 5))
     env = E.soccer_parallel_env(opponent=opponent, side=side, decision="learner")
     agent = TabularAgent(table=q, freeze=True)
     ours, builtin = [], []

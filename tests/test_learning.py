@@ -23,6 +23,8 @@ from antsoccer.sim.state import RX, RY
 from antsoccer.teams.braitenberg import LearningTeam
 from antsoccer.training import play_game
 
+PAPER_GRID = LearnerConfig(grid_rows=3, grid_cols=3)  #: the paper's state: 81 states
+
 L, W = 1.37, 0.7625
 
 
@@ -467,8 +469,10 @@ def test_history_ring_and_delayed_reward():
 
 def test_config_defaults_and_aliases():
     c = LearnerConfig()
-    assert (c.exploration_k, c.grid_rows, c.grid_cols, c.history_size) == (0.6, 3, 3, 10)
-    assert (c.immediate_reward, c.delayed_reward, c.n_states) == (1.0, 10.0, 81)
+    assert (c.exploration_k, c.grid_rows, c.grid_cols, c.history_size) == (0.6, 1, 1, 10)
+    assert (c.immediate_reward, c.delayed_reward, c.n_states) == (1.0, 10.0, 9)
+    assert c.shared_choice and not c.with_params(["preset=paper"]).shared_choice
+    assert c.with_params(["preset=paper"]).gd == "3x3"
     assert (c.alpha, c.exploration_tau_s, c.step_size) == (0.01, 3.0, "counted")
     assert (c.immediate_reward_mode, c.delayed_reward_mode) == ("progress", "per_robot")
     assert c.redecide_on_state_change is False
@@ -514,7 +518,7 @@ def test_config_json_file(tmp_path):
 
 def _table():
     rng = np.random.default_rng(3)
-    return ExperienceTable(LearnerConfig(), rng.normal(size=(81, 5)), games_played=12)
+    return ExperienceTable(PAPER_GRID, rng.normal(size=(81, 5)), games_played=12)
 
 
 def test_table_round_trip_and_self_description(tmp_path):
@@ -584,7 +588,7 @@ def test_table_with_another_grid_is_refused_for_a_config(tmp_path):
     p = ExperienceTable(c, np.zeros((c.n_states, 5))).save(tmp_path / "t.json")
     assert ExperienceTable.load(p).config.gd == "4x4"
     with pytest.raises(FileFormatError, match="GD 4x4 differs from the config's GD 3x3"):
-        ExperienceTable.load(p, expect=LearnerConfig())
+        ExperienceTable.load(p, expect=PAPER_GRID)
     with pytest.raises(FileFormatError, match="GD 4x4"):
         LearningTeam().load(p)
 

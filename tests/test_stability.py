@@ -1,8 +1,10 @@
 """What the team learns holds: the fielded average moves little where Q itself swings.
 
-Small and seeded: the packaged table's learner trains on against BrianTeam (the robots act
-on Q and learn, as in every training game) and every 15 games both tables are frozen and
-played greedily on the same 10 games.  The floor-alpha learner's own table (Q, what the
+Small and seeded: a table trained with the paper's grid (GD 3x3, each robot drawing its own
+action: ``tests/data/braitenberg_3x3.json``, written by ``python -m
+antsoccer.experiments.packaged --param GD=3x3 --param shared_choice=false``) trains on
+against BrianTeam (the robots act on Q and learn, as in every training game) and every 15
+games both tables are frozen and played greedily on the same 10 games.  The floor-alpha learner's own table (Q, what the
 paper fields) jumps by more than a goal a game between some consecutive checkpoints; the
 running average (P, what the defaults field) stays within the bound on the same runs.
 The full measurement is ``python -m antsoccer.experiments.stability`` (docs/learning.md).
@@ -10,12 +12,14 @@ The full measurement is ``python -m antsoccer.experiments.stability`` (docs/lear
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from antsoccer.config import MatchConfig, RulesConfig
 from antsoccer.experiments.curriculum import game_seed
-from antsoccer.learning.packaged import packaged_table
+from antsoccer.learning.table import ExperienceTable
 from antsoccer.learning.score import score_rate
 from antsoccer.teams.braitenberg import LearningTeam, frozen_config
 from antsoccer.training import play_game
@@ -23,6 +27,7 @@ from antsoccer.training import play_game
 MATCH = MatchConfig(rules=RulesConfig(length_s=120.0))
 BOUND = 1.0  #: goals a game (score-rate) between consecutive checkpoints
 EVAL = [5_000_000 + s for s in range(10)]
+TABLE_3X3 = Path(__file__).parent / "data" / "braitenberg_3x3.json"
 
 
 def _frozen_score(config, values) -> float:
@@ -32,7 +37,7 @@ def _frozen_score(config, values) -> float:
 
 
 def _curves(seed: int, games: int = 60, every: int = 15):
-    table = packaged_table()
+    table = ExperienceTable.load(TABLE_3X3)
     team = LearningTeam(table.config, table)
     q_curve, p_curve = [], []
     for i in range(games + 1):

@@ -127,7 +127,7 @@ def test_corrupt_or_incompatible_table_exits_2(tmp_path, capsys):
 def test_table_command_prints_the_mapping_and_draws_it(tmp_path, capsys):
     table = tmp_path / "t.json"
     run(capsys, "train", "--against", "empty", "--games", "2", "--table", str(table),
-        "--length", "30")
+        "--length", "30", "--param", "GD=3x3")  # the paper's grid: 81 states
     png = tmp_path / "t.png"
     code, out, err = run(capsys, "table", str(table), "--png", str(png))
     assert code == 0, err

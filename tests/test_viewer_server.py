@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 from antsoccer.cli import main
+from antsoccer.learning.config import LearnerConfig
 from antsoccer.recording import Recording
 from antsoccer.viewer.sample import synthetic_recording
 from antsoccer.viewer.server import (
@@ -308,7 +309,7 @@ def test_stream_sends_init_frames_and_state(live_server):
     kinds = [e for e, _ in events]
     assert kinds[0] == "init" and "frames" in kinds and "state" in kinds
     init = json.loads(events[0][1])
-    assert init["n"] == 10 and init["table"]["S"] == 81 and init["infos"][1]["kind"] == "market"
+    assert init["n"] == 10 and init["table"]["S"] == LearnerConfig().n_states and init["infos"][1]["kind"] == "market"
     frames = [f for e, d in events if e == "frames" for f in json.loads(d)]
     assert [f["t"] for f in frames] == list(range(len(frames)))  # in order, from kick-off
     assert len(frames[0]["r"]) == 30 and len(frames[0]["c"]) == 20
@@ -391,7 +392,7 @@ def test_live_game_is_the_played_game():
         assert np.array_equal(getattr(a, name), getattr(b, name)), name
     assert a.meta["goals"] == b.meta["goals"]
     assert a.team_info == b.team_info and a.team_info[1]["kind"] == "braitenberg"
-    assert b.table.shape == (b.n_ticks, 81, 5) and b.meta["table_side"] == 1
+    assert b.table.shape == (b.n_ticks, LearnerConfig().n_states, 5) and b.meta["table_side"] == 1
     assert np.allclose(b.table.sum(axis=2), 1.0, atol=1e-5)
 
 

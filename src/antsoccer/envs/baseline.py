@@ -41,7 +41,11 @@ from antsoccer.envs import _deps
 from antsoccer.envs.batch import ACTION_NAMES, EnvConfig, GameBatch
 from antsoccer.envs.common import observations, team_action_space, team_observation_space
 from antsoccer.envs.common import team_rewards as _team_rewards
+from antsoccer.learning.config import LearnerConfig
 from antsoccer.learning.score import score_rate
+
+#: the baseline learns on the paper's state (GD 3x3), where docs/baseline.md measured it
+PAPER_STATE = LearnerConfig(grid_rows=3, grid_cols=3, shared_choice=False)
 
 
 @dataclass(frozen=True)
@@ -170,7 +174,8 @@ def train_ppo(cfg: BaselineConfig):
     from stable_baselines3.common.callbacks import BaseCallback
 
     torch.set_num_threads(cfg.threads)
-    env_cfg = EnvConfig(opponent=cfg.opponent, observation=cfg.observation)
+    env_cfg = EnvConfig(opponent=cfg.opponent, observation=cfg.observation,
+                        learner_config=PAPER_STATE)
     venv = game_batch_vec_env(env_cfg, cfg.envs, cfg.seed, cfg.reward_scale)
 
     class StopAfterGames(BaseCallback):
@@ -189,7 +194,8 @@ def eval_ppo(model, cfg: BaselineConfig):
     """Frozen, deterministic PPO on cfg.eval_games seeds (one batch of games at once).
 
     Returns ([(seed, own, opp), ...], share of each macro action among the decisions)."""
-    env_cfg = EnvConfig(opponent=cfg.opponent, observation=cfg.observation)
+    env_cfg = EnvConfig(opponent=cfg.opponent, observation=cfg.observation,
+                        learner_config=PAPER_STATE)
     b = GameBatch(env_cfg, cfg.eval_games)
     b.reset(seeds=np.arange(cfg.eval_seed, cfg.eval_seed + cfg.eval_games))
     done = np.zeros(cfg.eval_games, np.bool_)
@@ -207,7 +213,7 @@ def train_tabular(cfg: BaselineConfig):
     from antsoccer.teams.braitenberg import LearningTeam
     from antsoccer.training import play_game
 
-    team = LearningTeam()
+    team = LearningTeam(PAPER_STATE)
     out = []
     t0 = time.perf_counter()
     for s in range(cfg.seed, cfg.seed + cfg.games):

@@ -67,6 +67,8 @@ class TabularAgent:
         pending = np.zeros(nf, np.bool_)
         s_prev = np.zeros(nf, np.int64)
         a_prev = np.zeros(nf, np.int64)
+        started = np.full(nf, -1, np.int64)  # ms of game time of each agent's action start
+        interval_ms = c.decision_interval_s * 1000.0
         learning = not self.freeze
         dt_ms = env.batch.ph.dt * 1000.0
         obs, infos = env.reset(seed=int(seed))
@@ -102,7 +104,16 @@ class TabularAgent:
                 if not infos[a]["deciding"]:
                     continue
                 s = int(obs[a])
-                a2, _ = QL.choose(self.q if learning else self.policy, s, N_ACT, eps, self.rng, 0)
+                a2 = -1
+                if c.shared_choice:  # as the team: a teammate's action started in this state
+                    for j in range(nf):
+                        if (j != i and started[j] >= 0 and s_prev[j] == s
+                                and t_ms - started[j] < interval_ms):
+                            a2 = int(a_prev[j])
+                            break
+                if a2 < 0:
+                    a2, _ = QL.choose(self.q if learning else self.policy, s, N_ACT, eps,
+                                      self.rng, 0)
                 if learning:
                     if pending[i]:
                         QL.watkins_update(self.q, traces[i], s_prev[i], a_prev[i],
@@ -113,6 +124,7 @@ class TabularAgent:
                     head[i], count[i] = history_push(hist[i], hs, head[i], count[i],
                                                      s * N_ACT + a2)
                 pending[i] = True
+                started[i] = t_ms
                 s_prev[i] = s
                 a_prev[i] = a2
                 actions[a] = int(a2)

@@ -55,7 +55,8 @@ class Variant:
 STUDY_BASE = {"immediate_reward_mode": "own_touch", "delayed_reward_mode": "per_robot",
               "redecide_on_state_change": True, "redecide_after_kick": True, "alpha": 0.05,
               "exploration_k": 0.7, "exploration_tau_s": 10.0, "delayed_reward": 10.0,
-              "step_size": "constant", "initial_q": 0.0, "action_gap": 0.0}
+              "step_size": "constant", "initial_q": 0.0, "action_gap": 0.0,
+              "grid_rows": 3, "grid_cols": 3, "shared_choice": False}
 PAPER = {k: STUDY_BASE[k] for k in ("immediate_reward_mode", "delayed_reward_mode",
                                     "redecide_on_state_change", "alpha", "exploration_k",
                                     "exploration_tau_s", "delayed_reward")}

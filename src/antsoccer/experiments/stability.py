@@ -49,9 +49,9 @@ UNSEEN = ("gotoball", "basic", "schema", "aik")
 EVERY = 100  #: games between checkpoints of the BrianTeam stage
 DEFAULT_FIELDED = "avg300"  #: the package's default (policy_average_games = 300)
 
-#: ``--variant NAME``: learner changes tried on top of the package's defaults, each trained
-#: and evaluated as the defaults are (the fielded tables ``floor`` and ``avg300`` only);
-#: ``--variant K=0.5,lambda=0.9`` tries any ``--param`` values the same way
+#: ``--variant NAME``: learner changes tried on top of :data:`VARIANT_BASE`, each trained
+#: and evaluated as the defaults are; ``--variant K=0.5,lambda=0.9`` tries any ``--param``
+#: values the same way
 VARIANTS = {
     "rank4": ({"state_ranks": 4}, "the state also holds the robot's rank by distance to the "
               "ball among the four field players"),
@@ -64,7 +64,10 @@ VARIANTS = {
     "own_progress": ({"immediate_reward_mode": "own_progress"}, "the ball's progress "
                      "rewards only the robots that touched the ball during the action"),
 }
-VARIANT_FIELDED = ("floor", "avg300")
+#: the learner the variants change: the defaults with the paper's grid, GD 3x3, and each
+#: robot drawing its own action (the defaults when the variants were measured; ``--variant
+#: GD=3x3`` is that learner itself)
+VARIANT_BASE = ("GD=3x3", "shared_choice=false")
 
 
 @dataclass(frozen=True)
@@ -95,15 +98,17 @@ def _config(changes: dict):
 
 
 def variant_config(variant: str | None):
-    """The learner a unit trains: the defaults, a :data:`VARIANTS` entry or ``NAME=VALUE``
-    changes separated by commas (ConfigError when they are not valid)."""
+    """The learner a unit trains: the defaults, or :data:`VARIANT_BASE` changed by a
+    :data:`VARIANTS` entry or by ``NAME=VALUE`` changes separated by commas (ConfigError
+    when they are not valid)."""
     from antsoccer.learning.config import LearnerConfig
 
     if not variant:
         return LearnerConfig()
+    base = LearnerConfig().with_params(VARIANT_BASE)
     if variant in VARIANTS:
-        return _config(VARIANTS[variant][0])
-    return LearnerConfig().with_params(variant.split(","))
+        return base.with_(**VARIANTS[variant][0])
+    return base.with_params(variant.split(","))
 
 
 def _games(team, opponent: str, seeds) -> list:
@@ -141,15 +146,15 @@ def always_attack(unseen_seeds, eval_seeds, final: bool) -> dict:
 
 
 def run_unit(seed: int, final: bool, brian_games: int, variant: str | None = None) -> dict:
-    """Train one seed through the curriculum (the package's default learner, or with the
-    changes of a :data:`VARIANTS` entry), evaluating every :data:`FIELDED` table (a
-    variant: :data:`VARIANT_FIELDED`) at each checkpoint; plain data."""
+    """Train one seed through the curriculum (the package's default learner, or a
+    variant: :func:`variant_config`), evaluating every :data:`FIELDED` table at each
+    checkpoint; plain data."""
     from antsoccer.teams.braitenberg import LearningTeam
 
     eval_seeds, unseen_seeds = (FINAL_EVAL, FINAL_UNSEEN) if final else (STUDY_EVAL,
                                                                           STUDY_UNSEEN)
     cfg = variant_config(variant)
-    shown = [f for f in FIELDED if not variant or f.name in VARIANT_FIELDED]
+    shown = FIELDED
     team = LearningTeam(cfg.with_(policy_average_games=0.0))
     t0 = time.perf_counter()
     averages = {h: team.table.copy() for h in {f.average for f in shown if f.average}}
@@ -376,11 +381,12 @@ def main(argv=None) -> int:
                     default=1500, help="games of the BrianTeam stage (default 1500)")
     ap.add_argument("--variant", help="train this change of the defaults instead: one of "
                     f"{', '.join(sorted(VARIANTS))}, or NAME=VALUE[,NAME=VALUE] "
-                    "(units in OUT/KIND-VARIANT; --doc: the study's variants block)")
+                    "(units in OUT/KIND-VARIANT)")
     ap.add_argument("--out", default="runs/stability", help="unit files go here")
     ap.add_argument("--workers", type=limits.workers, default=limits.cpu_count())
     ap.add_argument("--doc", help="rewrite the generated blocks of this file "
-                    "(docs/learning.md) and its figure beside it")
+                    "(docs/learning.md: the run's table; a study also the variants stored "
+                    "under --out; a final run also its unseen teams and figure)")
     a = ap.parse_args(argv)
     try:
         variant_config(a.variant)
@@ -407,15 +413,16 @@ def main(argv=None) -> int:
     text = summary_markdown(out, seeds)
     print(text)
     draw(out, seeds, out / "stability.png")
-    if a.doc and a.variant:
-        if not a.final:
-            write_doc(Path(a.doc), {"variants": variants_markdown(Path(a.out), seeds)})
-    elif a.doc:
-        blocks = {kind: text}
+    if a.doc:  # blocks stability:KIND[-VARIANT], unseen[-VARIANT]; a study: the variants
+        suffix = f"-{a.variant}" if a.variant else ""
+        blocks = {name: text}
         if a.final:
-            blocks["unseen"] = unseen_markdown(out, DEFAULT_FIELDED, seeds)
+            blocks[f"unseen{suffix}"] = unseen_markdown(out, DEFAULT_FIELDED, seeds)
+        else:
+            blocks["variants"] = variants_markdown(Path(a.out), seeds)
         write_doc(Path(a.doc), blocks)
-        draw(out, seeds, Path(a.doc).parent / f"stability-{kind}.png")
+        if a.final:  # the figure the docs show
+            draw(out, seeds, Path(a.doc).parent / f"stability-{name}.png")
     return 0
 
 

@@ -1,11 +1,12 @@
 """The learning team's parameters: one frozen, validated dataclass, every value named.
 
-Defaults are the paper's values where it gives them (K in (0.5, 1), GD = 3 x 3, HS = 10)
-and otherwise the spec's proposals (``shared/spec/learning-team.md``), except where the
-learning study (``docs/learning.md``, ``python -m antsoccer.experiments.ablation``)
-measured that the team does not learn with them: the decision rule, the immediate
-reward, how a goal's delayed reward reaches the shared table, the step size, alpha and
-the exploration schedule.  ``--param preset=paper`` (:data:`PRESETS`) restores the
+Defaults are the paper's values where it gives them (K in (0.5, 1), HS = 10) and otherwise
+the spec's proposals (``shared/spec/learning-team.md``), except where the learning study
+(``docs/learning.md``: ``python -m antsoccer.experiments.ablation`` and ``.stability``)
+measured that the team does not learn, or does not hold, with them: the decision rule, the
+immediate reward, the step size, alpha, the exploration schedule, the fielded table (a
+running average), the grid (one cell, not the paper's 3 x 3) and the robots' choice in a
+shared state.  ``--param preset=paper`` (:data:`PRESETS`) restores the
 paper's system as written.
 The paper's short names are accepted as aliases wherever a config is read from text
 (``--param K=0.7``, JSON files): ``K``, ``GD`` (``3x3`` or ``3``), ``HS``, ``I``, ``D``,
@@ -50,8 +51,9 @@ class LearnerConfig:
     #: the spec proposes 10)
     exploration_floor: float = 0.0  #: epsilon never falls below this during a learning
     #: game (0: the paper's schedule, which leaves the last ~100 s of a game unexplored)
-    grid_rows: int = 3  #: GD rows (across the field, y)
-    grid_cols: int = 3  #: GD columns (along the field, x; column 0 at the own goal)
+    grid_rows: int = 1  #: GD rows (across the field, y; the paper's 3: docs/learning.md
+    #: measured why the default has one cell)
+    grid_cols: int = 1  #: GD columns (along the field, x; column 0 at the own goal)
     state_ranks: int = 1  #: R: 1, the paper's state; 2..4, the state also holds the
     #: robot's rank by distance to the ball among the field players (ranks >= R-1 merged)
     history_size: int = 10  #: HS: (state, action) entries rewarded by a goal
@@ -73,7 +75,7 @@ class LearnerConfig:
     decision_interval_s: float = 1.0  #: re-decide at least this often (s of game time)
     redecide_on_state_change: bool = False  #: also re-decide whenever the state changes
     #: (the spec's rule: ~1,500 decisions a game, each too short to tell actions apart)
-    shared_choice: bool = False  #: a field player deciding in the state in which a teammate
+    shared_choice: bool = True  #: a field player deciding in the state in which a teammate
     #: started its action less than decision_interval_s ago takes that action (greedy or
     #: explored), so Q measures the group of robots sharing a state acting together, as a
     #: shared greedy table makes them play; False: each robot draws its own (the paper's)
@@ -205,6 +207,9 @@ PRESETS = {
         "immediate_reward": 1.0,
         "initial_q": 0.0,
         "policy_average_games": 0.0,
+        "grid_rows": 3,  # GD = 3x3
+        "grid_cols": 3,
+        "shared_choice": False,
     },
 }
 
