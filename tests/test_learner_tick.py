@@ -127,4 +127,5 @@ def test_shared_choice_takes_the_action_a_teammate_started_in_the_same_state():
     assert LT.shared_action(lp, ri, 2, 3, 7, 1500) == -1  # a whole interval ago: draw anew
     assert LT.shared_action(lp, ri, 1, 3, 9, 1000) == -1  # not its own action
     assert LT.shared_action(lp, ri, 2, 3, 4, 1000) == -1  # nobody in state 4
-    assert LT.shared_action(LT.learner_params(LearnerConfig()), ri, 2, 3, 9, 1000) == -1
+    off = LT.learner_params(LearnerConfig(shared_choice=False))
+    assert LT.shared_action(off, ri, 2, 3, 9, 1000) == -1

@@ -88,14 +88,14 @@ def test_state_ranks_extend_the_paper_index_and_names():
         assert [S.with_rank(s, k, 3) for k in range(4)] == [3 * s, 3 * s + 1, 3 * s + 2,
                                                              3 * s + 2]  # ranks >= R-1 merge
     names = S.state_names(3, 3, 4)
-    assert len(names) == 324 == LearnerConfig(state_ranks=4).n_states
+    assert len(names) == 324 == PAPER_GRID.with_(state_ranks=4).n_states
     assert names[38 * 4 + 3] == "cell4(r1,c1)/me/ours/rank3"
     with pytest.raises(ConfigError, match="state_ranks must be 1"):
         LearnerConfig(state_ranks=5)
 
 
 def test_a_ranked_team_learns_in_ranked_states_and_its_table_is_its_own(tmp_path):
-    team = LearningTeam(LearnerConfig(state_ranks=4))
+    team = LearningTeam(PAPER_GRID.with_(state_ranks=4))
     for seed in range(3):
         play_game(team, "brian", seed=seed)
     visits = team.visits.sum(axis=1).reshape(81, 4)  # [paper state, rank]
@@ -105,7 +105,7 @@ def test_a_ranked_team_learns_in_ranked_states_and_its_table_is_its_own(tmp_path
     assert visits[closest == S.OPPONENT].sum(axis=0).min() > 0  # every rank meets one
     path = team.save(tmp_path / "ranked.json")
     with pytest.raises(FileFormatError, match="state_ranks 4, the config 1"):
-        ExperienceTable.load(path, expect=LearnerConfig())
+        ExperienceTable.load(path, expect=PAPER_GRID)
 
 
 def test_state_of_counts_the_robot_itself_only_in_the_cell():
@@ -159,7 +159,7 @@ def _states_after_one_tick(side, robots_own, opps_own):
     """aux state labels of the learner after its second control call (robots seen)."""
     n = len(robots_own)
     cfg = MatchConfig(rules=RulesConfig(length_s=0.1), west_size=n, east_size=len(opps_own))
-    team = LearningTeam(LearnerConfig(forced_action=2))
+    team = LearningTeam(PAPER_GRID.with_(forced_action=2))
     if side == 0:
         game = Game("braitenberg", "null", 0, cfg, memories=(team.memory(cfg, 0, 0), None))
         mine, theirs, sgn = range(n), range(n, 2 * n), 1.0
@@ -209,7 +209,8 @@ def test_exploration_schedule():
 
 def test_exploration_restarts_each_game():
     """Each game's first decisions are random again: the schedule restarts at kick-off."""
-    team = LearningTeam(LearnerConfig(exploration_k=0.5, exploration_tau_s=10.0))
+    team = LearningTeam(LearnerConfig(exploration_k=0.5, exploration_tau_s=10.0,
+                                      shared_choice=False))  # every robot draws
     explored = []
     for seed in range(3):
         play_game(team, "empty", seed=seed)

@@ -240,9 +240,8 @@ def decide(st, ph, side, fmem, imem, aux, mates, opps):
                     eps = QL.epsilon_at(fmem[LT.L_K], t_ms / 1000.0, fmem[LT.L_TAU],
                                          fmem[LT.L_EPS_FLOOR])
                 a2 = LT.shared_action(fmem, ri, i, n_field, s_now, t_ms)
-                if a2 >= 0:
-                    explored = policy[s_now * N_ACT + a2] != QL.max_q(policy, s_now, N_ACT)
-                else:
+                explored = False  # a teammate's action taken over is not a draw of its own
+                if a2 < 0:
                     a2, explored = QL.choose(policy, s_now, N_ACT, eps, imem, IM_RNG)
             act = ri[i, LT.RI_ACTION]
             if ri[i, LT.RI_PENDING] != 0:
