@@ -4,9 +4,10 @@ Small and seeded: a table trained with the paper's grid (GD 3x3, each robot draw
 action: ``tests/data/braitenberg_3x3.json``, written by ``python -m
 antsoccer.experiments.packaged --param GD=3x3 --param shared_choice=false``) trains on
 against BrianTeam (the robots act on Q and learn, as in every training game) and every 15
-games both tables are frozen and played greedily on the same 10 games.  The floor-alpha learner's own table (Q, what the
-paper fields) jumps by more than a goal a game between some consecutive checkpoints; the
-running average (P, what the defaults field) stays within the bound on the same runs.
+games both tables are frozen and played greedily on the same 10 games.  The floor-alpha
+learner's own table (Q, what the paper fields) jumps by more than a goal a game between
+some consecutive checkpoints; the running average (P, what the defaults field) stays
+within the bound on the same runs.
 The full measurement is ``python -m antsoccer.experiments.stability`` (docs/learning.md).
 """
 
@@ -19,8 +20,8 @@ import pytest
 
 from antsoccer.config import MatchConfig, RulesConfig
 from antsoccer.experiments.curriculum import game_seed
-from antsoccer.learning.table import ExperienceTable
 from antsoccer.learning.score import score_rate
+from antsoccer.learning.table import ExperienceTable
 from antsoccer.teams.braitenberg import LearningTeam, frozen_config
 from antsoccer.training import play_game
 
