@@ -121,11 +121,14 @@ def test_learning_works_against_brian_team(seed):
 
 
 def test_the_study_measures_the_shipped_defaults():
-    """docs/learning.md's "defaults" row is trained with LearnerConfig()'s values, and each
-    variant's config is fixed whatever the defaults become (STUDY_BASE + its changes)."""
+    """docs/learning.md's ablation "defaults" row is trained with LearnerConfig()'s values
+    on the paper's grid with each robot drawing its own action (the study predates those
+    two defaults), and each variant's config is fixed whatever the defaults become
+    (STUDY_BASE + its changes)."""
     from antsoccer.experiments import ablation as A
 
-    assert A._config(A.DEFAULT) == LearnerConfig()
+    assert A._config(A.DEFAULT) == LearnerConfig().with_params(["GD=3x3",
+                                                                 "shared_choice=false"])
     names = [v.name for v in A.VARIANTS]
     assert len(names) == len(set(names))
     assert A._config(A.VARIANTS[0].changes).alpha == 0.05  # the first implementation

@@ -309,7 +309,7 @@ def test_stream_sends_init_frames_and_state(live_server):
     kinds = [e for e, _ in events]
     assert kinds[0] == "init" and "frames" in kinds and "state" in kinds
     init = json.loads(events[0][1])
-    assert init["n"] == 10 and init["table"]["S"] == LearnerConfig().n_states
+    assert init["n"] == 10 and init["table"]["S"] == 81  # the fake game's table
     assert init["infos"][1]["kind"] == "market"
     frames = [f for e, d in events if e == "frames" for f in json.loads(d)]
     assert [f["t"] for f in frames] == list(range(len(frames)))  # in order, from kick-off

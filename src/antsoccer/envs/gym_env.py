@@ -66,11 +66,12 @@ class SoccerEnv(gym.Env):
     ## Observation Space
 
     ``observation="state"`` (default): the paper's three-variable state of each player,
-    (ballCell, closest, dominance) on the ``GD`` grid of ``learner_config`` (3 x 3):
+    (ballCell, closest, dominance) on the ``GD`` grid of ``learner_config`` (1 x 1 by
+    default; the paper's is 3 x 3):
     ballCell = row * cols + col of the ball's cell (column 0 at the own goal, row 0 at
     y = -half_width); closest = 0 me, 1 a teammate, 2 an opponent; dominance in the ball's
     cell = 0 equal, 1 theirs, 2 ours.  ``state_encoding="discrete"``:
-    ``MultiDiscrete([81] * n_agents)``, the learner's state index
+    ``MultiDiscrete([n_states] * n_agents)``, the learner's state index
     ``(ballCell * 3 + closest) * 3 + dominance``; ``"multidiscrete"``:
     ``MultiDiscrete`` of shape (n_agents, 3) with ``[cells, 3, 3]`` per row.
 

@@ -59,12 +59,16 @@ class SoccerParallelEnv(ParallelEnv):
 
     ## Observation Space
 
-    Per agent.  ``observation="state"`` (default): the paper's (ballCell, closest,
-    dominance) as ``Discrete(81)`` (``state_encoding="discrete"``: index
+    Per agent.  ``observation="state"`` (default): the learner's (ballCell, closest,
+    dominance) as ``Discrete(n_states)`` (``state_encoding="discrete"``: index
     ``(ballCell * 3 + closest) * 3 + dominance``, the learner's table row) or
-    ``MultiDiscrete([9, 3, 3])`` (``"multidiscrete"``); ballCell on the GD grid (3 x 3;
-    column 0 at the own goal), closest 0 me / 1 teammate / 2 opponent, dominance in the
-    ball's cell 0 equal / 1 theirs / 2 ours.  ``observation="vector"``:
+    ``MultiDiscrete([cells, 3, 3])`` (``"multidiscrete"``); ballCell on the GD grid of
+    ``learner_config`` (column 0 at the own goal): one cell by default, ``Discrete(9)``;
+    the paper's 3 x 3, ``Discrete(81)``, with ``LearnerConfig(grid_rows=3, grid_cols=3)``
+    (docs/learning.md says why the default has one cell; with ``state_ranks`` R > 1 the
+    index is ``paper_index * R + rank`` and the factored form gains the rank); closest
+    0 me / 1 teammate / 2 opponent, dominance in the ball's cell 0 equal / 1 theirs /
+    2 ours.  ``observation="vector"``:
     ``Box(10 + 2 (n - 1) + 2 m,)`` float32, egocentric in the own frame (m): ball,
     opponent goal, own goal (dx, dy each), cos and sin of the heading, can_kick, game
     time / length, teammates' and opponents' centres (dx, dy each; zeros when unseen).

@@ -313,7 +313,8 @@ class FieldPainter:
                  if counts[1] > counts[0] else (230, 230, 230))
         x0, y0 = self.px(-L + 2 * L * c / cols, -W + 2 * W * (r + 1) / rows)
         x1, y1 = self.px(-L + 2 * L * (c + 1) / cols, -W + 2 * W * r / rows)
-        d.rectangle([x0, y0, x1, y1], fill=shade + (90,), outline=shade + (255,), width=2)
+        if rows * cols > 1:  # one cell is the whole field: only the readout tells
+            d.rectangle([x0, y0, x1, y1], fill=shade + (90,), outline=shade + (255,), width=2)
         dash = max(6.0, self.scale * 0.05)
         for i in range(1, cols):
             gx, gy0 = self.px(-L + 2 * L * i / cols, W)

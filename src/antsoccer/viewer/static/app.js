@@ -313,8 +313,10 @@
     const shade = n[0] > n[1] ? [40, 110, 230] : n[1] > n[0] ? [235, 190, 30] : [230, 230, 230];
     const [x0, y0] = px(-L + 2 * L * c / cols, -W + 2 * W * (r + 1) / rows);
     const [x1, y1] = px(-L + 2 * L * (c + 1) / cols, -W + 2 * W * r / rows);
-    d.fillStyle = `rgba(${shade},0.30)`; d.fillRect(x0, y0, x1 - x0, y1 - y0);
-    d.strokeStyle = `rgb(${shade})`; d.lineWidth = 2; d.strokeRect(x0 + 1, y0 + 1, x1 - x0 - 2, y1 - y0 - 2);
+    if (rows * cols > 1) {  // one cell is the whole field: only the readout tells
+      d.fillStyle = `rgba(${shade},0.30)`; d.fillRect(x0, y0, x1 - x0, y1 - y0);
+      d.strokeStyle = `rgb(${shade})`; d.lineWidth = 2; d.strokeRect(x0 + 1, y0 + 1, x1 - x0 - 2, y1 - y0 - 2);
+    }
     // dashed cyan: never mistaken for the solid white field markings
     d.strokeStyle = COL.grid; d.lineWidth = 1.5; d.setLineDash([8, 5]);
     for (let i = 1; i < cols; i++) {
