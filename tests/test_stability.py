@@ -57,3 +57,25 @@ def test_the_fielded_average_holds_where_the_floor_learners_table_swings(seed):
     q, p = _curves(seed)
     assert np.abs(np.diff(q)).max() > BOUND, q  # the paper's fielded table swings ...
     assert np.abs(np.diff(p)).max() < BOUND, p  # ... the average does not
+
+
+def test_variants_change_the_paper_grid_learner_and_bad_ones_are_refused():
+    import subprocess
+    import sys
+
+    from antsoccer.errors import ConfigError
+    from antsoccer.experiments.stability import variant_config
+    from antsoccer.learning.config import LearnerConfig
+
+    assert variant_config(None) == LearnerConfig()
+    ranked = variant_config("rank4")
+    assert (ranked.state_ranks, ranked.gd, ranked.shared_choice) == (4, "3x3", False)
+    assert variant_config("GD=3x3").with_params(["GD=1x1", "shared_choice=true"]) == \
+        LearnerConfig()  # the defaults are the base with one cell and the shared choice
+    assert variant_config("K=0.5,lambda=0.9").lam == 0.9
+    with pytest.raises(ConfigError, match="unknown learner parameter"):
+        variant_config("nope=1")
+    out = subprocess.run([sys.executable, "-m", "antsoccer.experiments.stability",
+                          "--variant", "K=2"], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 2 and "Traceback" not in out.stderr
+    assert "K (exploration_k) must be in [0, 1]" in out.stderr

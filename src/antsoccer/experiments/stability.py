@@ -154,12 +154,11 @@ def run_unit(seed: int, final: bool, brian_games: int, variant: str | None = Non
     eval_seeds, unseen_seeds = (FINAL_EVAL, FINAL_UNSEEN) if final else (STUDY_EVAL,
                                                                           STUDY_UNSEEN)
     cfg = variant_config(variant)
-    shown = FIELDED
     team = LearningTeam(cfg.with_(policy_average_games=0.0))
     t0 = time.perf_counter()
-    averages = {h: team.table.copy() for h in {f.average for f in shown if f.average}}
-    kept = {f.name: (None, -np.inf) for f in shown if f.select}
-    curves = {f.name: [] for f in shown}
+    averages = {h: team.table.copy() for h in {f.average for f in FIELDED if f.average}}
+    kept = {f.name: (None, -np.inf) for f in FIELDED if f.select}
+    curves = {f.name: [] for f in FIELDED}
     games, index, unseen = [], 0, {}
 
     def fielded(f: Fielded) -> np.ndarray:
@@ -167,7 +166,7 @@ def run_unit(seed: int, final: bool, brian_games: int, variant: str | None = Non
 
     def checkpoint() -> dict:
         tables = {}
-        for f in shown:
+        for f in FIELDED:
             acted = fielded(f).copy()
             if f.select:
                 score = _sr(_games(_frozen(cfg, acted), "brian", VALIDATION))
@@ -272,7 +271,7 @@ def variants_markdown(root: Path, seeds: list[int]) -> str:
     """The study seeds' default beside every variant stored under ``root`` (directories
     ``study-VARIANT``), one row each, fielding ``avg300``: the figures that decide whether
     a change meets the unseen-teams goal."""
-    rows = [("the defaults", root / "study")] + [
+    rows = [("the defaults (one cell, shared choice)", root / "study")] + [
         (d.name.removeprefix("study-"), d) for d in sorted(root.glob("study-*"))]
     attack = _attack(root / "study")
     lines = ["| variant (study seeds, `avg300`) | frozen vs BrianTeam (worst seed) | swing, "
@@ -288,7 +287,7 @@ def variants_markdown(root: Path, seeds: list[int]) -> str:
         m = [unit_metrics(u, DEFAULT_FIELDED) for u in units]
         b = units[0]["brian_games"]
         label = label.removesuffix(f"-b{b}")
-        name = label if label == "the defaults" else f"`{label}`"
+        name = label if d.name == "study" else f"`{label}`"
         if b != 1500:
             name += f" ({b} BrianTeam games)"
         lines.append(
