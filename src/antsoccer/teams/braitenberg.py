@@ -76,7 +76,7 @@ from antsoccer.teams import learner_tick as LT
 
 LAYOUT_VERSION = 7  # 3: the visit counts after the Q table; 4: lists of live traces;
 # 5: the scratch of LT.act_all before the Q table; 6: the policy table after the counts;
-# 7: the learner's parameters hold state_ranks (LT.L_RANKS)
+# 7: five more learner parameters (LT.L_RANKS, L_SHARED, L_EPS_FLOOR, L_NEG, L_SARSA)
 N_ACT = QL.N_ACTIONS
 NMAX = MAX_TEAM_SIZE  # robots a memory can serve (any team size up to this)
 
