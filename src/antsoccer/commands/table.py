@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from antsoccer.commands.common import print_json
-from antsoccer.learning.state import CLOSEST_NAMES, DOMINANCE_NAMES
+from antsoccer.learning.state import CLOSEST_NAMES, DOMINANCE_NAMES, split_index
 from antsoccer.learning.table import ACTIONS, ExperienceTable
 
 NAME = "table"
@@ -31,8 +31,7 @@ def mapping_rows(table: ExperienceTable) -> list[dict]:
     p = table.probabilities
     rows = []
     for s in range(cfg.n_states):
-        base, rank = divmod(s, cfg.state_ranks)
-        cell, cl, dom = base // 9, (base // 3) % 3, base % 3
+        cell, cl, dom, rank = split_index(s, cfg.state_ranks)
         rows.append({"state": s, "ballCell": cell, "row": cell // cfg.grid_cols,
                      "col": cell % cfg.grid_cols, "closest": CLOSEST_NAMES[cl],
                      "dominance": DOMINANCE_NAMES[dom],

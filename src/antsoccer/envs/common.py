@@ -17,6 +17,7 @@ import numpy as np
 from antsoccer.envs import _deps
 from antsoccer.envs import kernels as K
 from antsoccer.envs.batch import ACTION_NAMES, EnvConfig, GameBatch
+from antsoccer.learning.state import split_index
 
 RENDER_MODES = ("rgb_array", "human")
 RENDER_FPS = 20  # one frame per tick at dt = 0.05 s
@@ -105,14 +106,8 @@ def observations(b: GameBatch) -> np.ndarray:
     if c.state_encoding == "discrete":
         return s.copy()
     ranks = c.learner_config.state_ranks
-    base, rank = np.divmod(s, ranks)
-    out = np.empty(s.shape + (3 if ranks == 1 else 4,), np.int64)
-    out[..., 0] = base // 9
-    out[..., 1] = (base // 3) % 3
-    out[..., 2] = base % 3
-    if ranks > 1:
-        out[..., 3] = rank
-    return out
+    parts = split_index(s, ranks)
+    return np.stack(parts if ranks > 1 else parts[:3], axis=-1)
 
 
 def write_actions(b: GameBatch, actions: np.ndarray, where=None) -> None:

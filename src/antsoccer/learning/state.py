@@ -189,6 +189,13 @@ def state_from_picture(ball_cell, team, n_team, me, see_others, opps, n_opps, bx
     return encode(ball_cell, closest_code(q_me, q_mate, q_opp), dominance_code(ours, theirs))
 
 
+def split_index(index, ranks: int = 1):
+    """(cell, closest, dominance, rank) of a state index (an int or an int array) of a
+    state with ``ranks`` rank values (1: the paper's; rank 0)."""
+    base, rank = divmod(index, ranks)
+    return base // 9, (base // 3) % 3, base % 3, rank
+
+
 def n_states(rows: int, cols: int, ranks: int = 1) -> int:
     return rows * cols * 9 * ranks
 
@@ -202,8 +209,7 @@ def state_names(rows: int, cols: int, ranks: int = 1) -> list[str]:
     state-index order."""
     out = []
     for s in range(n_states(rows, cols, ranks)):
-        base, rank = divmod(s, ranks)
-        cell, cl, dom = base // 9, (base // 3) % 3, base % 3
+        cell, cl, dom, rank = split_index(s, ranks)
         name = f"{cell_name(cell, cols)}/{CLOSEST_NAMES[cl]}/{DOMINANCE_NAMES[dom]}"
         out.append(name if ranks == 1 else f"{name}/rank{rank}")
     return out
