@@ -12,6 +12,7 @@ from antsoccer.cli import main
 from antsoccer.experiments import ladder
 from antsoccer.experiments.runner import InlineExecutor, LocalExecutor
 from antsoccer.experiments.store import PAIR_RESULT_COLUMNS, ResultsStore
+from antsoccer.teams.registry import ladder_team_names
 
 TEAMS = ("brian", "gotoball", "null")
 TINY = ["--teams", "brian,gotoball,null", "--games", "2", "--length", "5", "--workers", "1",
@@ -182,7 +183,7 @@ def test_default_teams_are_every_built_in_team_with_robots():
 
     teams = ladder.default_teams()
     assert "empty" not in teams and {"null", "market", "braitenberg", "brian"} <= set(teams)
-    assert set(ladder.ladder_teams()) <= set(teams)
+    assert set(ladder_team_names()) <= set(teams)
     compiled = [s for s in registry._REGISTRY.values() if s.python_class is None and
                 s.robots != 0]
     assert len(teams) == len({s.team_id for s in compiled})  # each kernel once
@@ -198,7 +199,7 @@ def test_every_ladder_team_is_a_valid_opponent_by_any_case():
     from antsoccer.envs.batch import EnvConfig
     from antsoccer.teams.registry import get_team
 
-    teams = ladder.ladder_teams()
+    teams = ladder_team_names()
     assert len(teams) >= 12
     p = argparse.ArgumentParser()
     reproduce.add_arguments(p)
@@ -251,10 +252,10 @@ def test_breakdown_and_bench_cover_every_ladder_team(capsys):
     from antsoccer.commands.bench import print_ladder
 
     cases = breakdown.breakdown_cases(available_cases())
-    assert set(ladder.ladder_teams()) <= {n for c in cases for n in c}
+    assert set(ladder_team_names()) <= {n for c in cases for n in c}
     rows = [{"west": t, "east": "brian", "games": 3, "meets_goal": k % 2 == 0,
              "sim_seconds_per_wall_second": 9000.0 - 2000 * (k % 2)}
-            for k, t in enumerate(ladder.ladder_teams())]
+            for k, t in enumerate(ladder_team_names())]
     print_ladder(rows)
     lines = capsys.readouterr().out.strip().splitlines()
     assert len(lines) == 2 + len(rows)

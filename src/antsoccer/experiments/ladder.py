@@ -66,13 +66,6 @@ def default_teams() -> list[str]:
     return sorted(first.values())
 
 
-def ladder_teams() -> list[str]:
-    """The registered TeamBots ladder teams (spec/ladder), by name."""
-    from antsoccer.teams.registry import ladder_team_names
-
-    return ladder_team_names()
-
-
 def head_to_head(games: list[dict], teams: list[str]) -> dict[str, dict[str, dict]]:
     """h[a][b]: team a against team b over their games on both sides: games, mean goal
     difference per game (a's goals minus b's), and a's wins, draws, losses."""
@@ -91,8 +84,6 @@ def head_to_head(games: list[dict], teams: list[str]) -> dict[str, dict[str, dic
         for c in row.values():
             c["mean_goal_diff"] = c.pop("goal_diff") / c["games"]
     return h
-
-
 
 
 def origin(name: str) -> str:
